@@ -1,0 +1,31 @@
+cmake_minimum_required(VERSION 3.22)
+project(flexroute VERSION 0.1.0 LANGUAGES CXX)
+
+# flexroute: automatic routing of flexible 1D components (Hermansson et al. 2016) as OMPL plugins.
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(FLEXROUTE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
+option(FLEXROUTE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(FLEXROUTE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
+include(FlexrouteDependencies)
+include(FlexrouteTarget)
+
+add_subdirectory(statespace)
+add_subdirectory(scenarios)
+add_subdirectory(tools)
+
+if(FLEXROUTE_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

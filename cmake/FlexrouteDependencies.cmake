@@ -1,0 +1,29 @@
+# Locates flexroute's dependencies (all from Debian 12 packages; see .ci/install-deps) and wraps the
+# ones without usable imported targets in INTERFACE targets of our own.
+
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(Threads REQUIRED)
+find_package(Boost REQUIRED COMPONENTS filesystem serialization system)
+
+# OMPL 1.5.2 has no imported target and its config is lower case; ompl.pc forces -std=c++14.
+find_package(ompl REQUIRED)
+if(NOT TARGET flexroute_ompl)
+  add_library(flexroute_ompl INTERFACE)
+  target_include_directories(flexroute_ompl SYSTEM INTERFACE ${OMPL_INCLUDE_DIRS})
+  target_link_libraries(flexroute_ompl INTERFACE ${OMPL_LIBRARIES} Boost::filesystem Boost::serialization Boost::system)
+endif()
+
+find_package(fcl 0.7 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(assimp REQUIRED)
+
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)
+
+if(FLEXROUTE_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+endif()
+if(FLEXROUTE_BUILD_BENCHMARKS)
+  find_package(benchmark REQUIRED)
+endif()

@@ -1,0 +1,21 @@
+# Common compile settings for every flexroute target.
+function(flexroute_compile_options target)
+  target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
+  if(FLEXROUTE_WERROR)
+    target_compile_options(${target} PRIVATE -Werror)
+  endif()
+endfunction()
+
+# flexroute_library(NAME SOURCES... DEPS...) declares flexroute_<name> with alias flexroute::<name>,
+# public headers in <folder>/include.
+function(flexroute_library name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;PUBLIC_DEPS;PRIVATE_DEPS" ${ARGN})
+  add_library(flexroute_${name} ${ARG_SOURCES})
+  add_library(flexroute::${name} ALIAS flexroute_${name})
+  set_target_properties(flexroute_${name} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME flexroute_${name})
+  target_include_directories(flexroute_${name} PUBLIC
+    $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+    $<INSTALL_INTERFACE:include>)
+  target_link_libraries(flexroute_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
+  flexroute_compile_options(flexroute_${name})
+endfunction()
