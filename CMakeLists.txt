@@ -23,6 +23,11 @@ include(FlexrouteTarget)
 
 add_subdirectory(statespace)
 add_subdirectory(scenarios)
+foreach(folder planners rod)
+  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
+    add_subdirectory(${folder})
+  endif()
+endforeach()
 add_subdirectory(tools)
 
 if(FLEXROUTE_BUILD_TESTS)
