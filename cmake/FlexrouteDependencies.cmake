@@ -3,7 +3,7 @@
 
 find_package(Eigen3 3.3 REQUIRED NO_MODULE)
 find_package(Threads REQUIRED)
-find_package(Boost REQUIRED COMPONENTS filesystem serialization system)
+find_package(Boost REQUIRED COMPONENTS filesystem serialization system program_options)
 
 # OMPL 1.5.2 has no imported target and its config is lower case; ompl.pc forces -std=c++14.
 find_package(ompl REQUIRED)
