@@ -87,11 +87,17 @@ namespace flexroute
         /** \brief The segment moved by \e offset (used to translate stencil edges to a node). */
         ConstructionSegment translated(const Eigen::Vector3d &offset) const;
 
+        /** \brief The segment with its start and end points replaced by \e start and \e end, to remove
+            round-off when segments are chained (directions, radius and lengths are kept).
+            \throws InvalidArgument if either point is not finite or moves by more than 1e-6. */
+        ConstructionSegment withEnds(const Eigen::Vector3d &start, const Eigen::Vector3d &end) const;
+
     private:
         Eigen::Vector3d start_;
         Eigen::Vector3d end_;
         Eigen::Vector3d directionIn_;
         Eigen::Vector3d directionOut_;
+        Eigen::Vector3d towards_{Eigen::Vector3d::UnitY()};  // unit, in the bend plane, orthogonal to directionIn_
         bool isBend_{false};
         double radius_{0.0};
         double angle_{0.0};

@@ -41,7 +41,17 @@ namespace flexroute
         Family, tried in order and the shortest kept:
         - straight, when d_a = d_b and p_b lies ahead on the line;
         - one bend, when the two tangent lines meet at a corner with legs >= tangent length + l_min/2;
-        - two bends (bend – straight – bend, each bend in its own plane), the shortest found.
+        - two bends (bend – straight – bend, each bend in its own plane), the shortest found; each of
+          the two bends turns by at most π - 0.01 rad (tighter hairpins make the corner form
+          ill-conditioned), and the straight between the arcs is at least l_min.
+        The two-bend search works in the corner form: corners c1 = p_a + t1·d_a, c2 = p_b - t2·d_b. It
+        starts from the minimal legs (t_i = T_i + l_min/2, solved by Newton's method), grows the legs along
+        three rays when that fails (e.g. the goal behind the start), then minimises over the extra leg
+        lengths by line searches (e1, e2, then a pattern move) on the analytic gradient. The search is
+        local: on rare pairs (1 in 300 random 3-D pairs, 2 in 126 planar ones in the tests, where the
+        other basin puts the near-hairpin at the other bend) the result is up to 0.2 % longer than the
+        best member of the family. One bend is taken whenever it is feasible,
+        with the allowed radius that gives the shortest route (the largest that fits).
         Deterministic: the same inputs give the same path bit for bit. Thread-safe (const). */
     class Steering
     {
