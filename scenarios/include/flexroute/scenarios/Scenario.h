@@ -61,7 +61,8 @@ namespace flexroute
         translation. \e file is resolved against the scenario file's folder. */
     struct MeshSpec
     {
-        std::string file;
+        std::string file;         ///< the path to open: readScenario stores it resolved and absolute
+        std::string fileAsWritten; ///< `file:` exactly as written in the scenario (for messages)
         double scale{1.0};
         Eigen::Matrix3d rotation{Eigen::Matrix3d::Identity()};
         Eigen::Vector3d translation{Eigen::Vector3d::Zero()};
