@@ -1,0 +1,80 @@
+#ifndef FLEXROUTE_SCENARIOS_TRIANGLEBVH_H
+#define FLEXROUTE_SCENARIOS_TRIANGLEBVH_H
+
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+
+#include "flexroute/scenarios/TriangleMesh.h"
+
+namespace flexroute
+{
+    /** \brief The closest point of a triangle surface to a query point. */
+    struct TriangleHit
+    {
+        double distance{0.0};   ///< unsigned Euclidean distance
+        Eigen::Vector3d point{Eigen::Vector3d::Zero()};
+        std::int64_t triangle{-1};  ///< index in TriangleBvh order (see corner())
+    };
+
+    /** \brief An axis-aligned bounding-volume hierarchy over the triangles of a mesh, for exact
+        point-to-surface distance queries.
+
+        Median split on the longest axis of the centroids, at most four triangles per leaf, nodes in
+        pre-order so that sub-trees can be built on separate threads into disjoint ranges (the result
+        does not depend on the thread count). The triangles are stored as corner triples in leaf
+        order, so that consecutive ranges are spatially coherent (the world cuts them into FCL
+        sub-models). Queries are const and thread safe. */
+    class TriangleBvh
+    {
+    public:
+        /** \brief Builds the hierarchy over \e mesh (which must hold at least one triangle) using up
+            to \e threads threads (>= 1). \throws InvalidArgument on an empty mesh or threads < 1. */
+        TriangleBvh(const TriangleMesh &mesh, int threads = 1);
+
+        /** \brief Nearest surface point to \e p. */
+        TriangleHit closest(const Eigen::Vector3d &p) const;
+
+        /** \brief True when some triangle comes closer than \e radius to the segment [a, b] (exact
+            segment–triangle distance: endpoints vs faces, segment vs edges, and crossing). */
+        bool segmentWithin(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
+
+        /** \brief Number of triangles. */
+        std::size_t triangleCount() const { return corners_.size() / 3; }
+        /** \brief Corner \e k (0..2) of triangle \e t (in hierarchy order). */
+        const Eigen::Vector3d &corner(std::size_t t, int k) const { return corners_[3 * t + k]; }
+        /** \brief The box around all triangles. */
+        const Eigen::AlignedBox3d &boundingBox() const { return nodes_.front().box; }
+        /** \brief Heap memory held [bytes]. */
+        std::size_t memoryBytes() const;
+
+    private:
+        struct Node
+        {
+            Eigen::AlignedBox3d box;
+            std::uint32_t first{0};  // leaf: first triangle; inner: index of the right child
+            std::uint32_t count{0};  // leaf: triangle count; inner: 0
+        };
+
+        std::size_t subtreeNodes(std::size_t triangles) const;
+        void build(std::size_t node, std::uint32_t *begin, std::uint32_t *end, const std::vector<Eigen::Vector3d> &centroids,
+                   const TriangleMesh &mesh, int parallelDepth);
+
+        std::vector<Node> nodes_;
+        std::vector<Eigen::Vector3d> corners_;
+        std::uint32_t *orderBase_{nullptr};  // build scratch: triangle indices in leaf order
+    };
+
+    /** \brief Exact distance between segment [p, q] and triangle (a, b, c). */
+    double segmentTriangleDistance(const Eigen::Vector3d &p, const Eigen::Vector3d &q, const Eigen::Vector3d &a,
+                                   const Eigen::Vector3d &b, const Eigen::Vector3d &c);
+
+    /** \brief The point of triangle (a, b, c) nearest to \e p (Ericson, Real-Time Collision
+        Detection §5.1.5; exact in the Voronoi regions of vertices, edges and face). */
+    Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
+                                           const Eigen::Vector3d &c);
+}  // namespace flexroute
+
+#endif

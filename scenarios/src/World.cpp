@@ -1,0 +1,583 @@
+#include "flexroute/scenarios/World.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <thread>
+
+#include "flexroute/scenarios/BoxObstacle.h"
+#include "flexroute/scenarios/CylinderObstacle.h"
+#include "flexroute/scenarios/DistanceField.h"
+#include "flexroute/scenarios/MeshLoader.h"
+#include "flexroute/scenarios/MeshObstacle.h"
+#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/scenarios/SphereObstacle.h"
+#include "flexroute/scenarios/TorusObstacle.h"
+
+#include "MeshCollisionModels.h"
+#include "Parallel.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        constexpr double kInfinity = std::numeric_limits<double>::infinity();
+        constexpr double kSagittaFraction = 0.004;  // chord sagitta / tube radius
+        constexpr double kCapsuleInflation = 1.005; // capsule radius / tube radius (sagitta + GJK margin)
+
+        using Clock = std::chrono::steady_clock;
+        double secondsSince(Clock::time_point start)
+        {
+            return std::chrono::duration<double>(Clock::now() - start).count();
+        }
+
+        /** Centre-line point of a piece at arc length s (independent of CurvePiece::evaluate). */
+        Eigen::Vector3d pointAt(const CurvePiece &piece, double s)
+        {
+            if (!piece.isArc())
+                return piece.start + s * piece.startTangent;
+            const double phi = s / piece.radius;
+            const Eigen::Vector3d u = piece.start - piece.center;  // length = radius
+            return piece.center + std::cos(phi) * u + (std::sin(phi) * piece.radius) * piece.startTangent;
+        }
+
+        /** True when the piece's centre-line between s0 and s1 stays inside the box (exact for arcs:
+            each coordinate of an arc is extremal at the ends or where its derivative vanishes). */
+        bool insideBounds(const CurvePiece &piece, double s0, double s1, const Bounds &bounds)
+        {
+            const double slack = 1e-9;
+            auto inside = [&](const Eigen::Vector3d &p) {
+                return (p.array() >= bounds.min.array() - slack).all() && (p.array() <= bounds.max.array() + slack).all();
+            };
+            if (!inside(pointAt(piece, s0)) || !inside(pointAt(piece, s1)))
+                return false;
+            if (!piece.isArc())
+                return true;
+            const Eigen::Vector3d u = (piece.start - piece.center) / piece.radius;
+            const double phi0 = s0 / piece.radius, phi1 = s1 / piece.radius;
+            for (int a = 0; a < 3; ++a)
+            {
+                // x_a(phi) = c_a + R (cos(phi) u_a + sin(phi) t_a) is extremal at atan2(t_a, u_a) + k pi.
+                const double base = std::atan2(piece.startTangent[a], u[a]);
+                for (int k = -2; k <= 3; ++k)
+                {
+                    const double phi = base + k * M_PI;
+                    if (phi > phi0 && phi < phi1 && !inside(pointAt(piece, phi * piece.radius)))
+                        return false;
+                }
+            }
+            return true;
+        }
+
+        void requireRadius(double radius, const char *what)
+        {
+            if (!std::isfinite(radius) || radius <= 0.0)
+                throw InvalidArgument(std::string("World: ") + what + " must be finite and > 0, got " + formatNumber(radius));
+        }
+
+        struct Interval
+        {
+            double a, b, fa, fb;
+        };
+    }  // namespace
+
+    struct World::Impl
+    {
+        Bounds bounds;
+        Timings timings;
+        std::vector<std::unique_ptr<Obstacle>> obstacles;
+        std::vector<const Obstacle *> solids;
+        std::vector<int> solidIndex;
+        std::vector<Eigen::AlignedBox3d> solidBoxes;
+        std::vector<const MeshObstacle *> meshes;
+        std::vector<int> meshIndex;
+        std::vector<Eigen::AlignedBox3d> meshBoxes;
+        std::unique_ptr<detail::MeshCollisionModels> collision;
+        std::unique_ptr<DistanceField> field;
+        std::size_t triangles{0};
+
+        double solidDistance(const Eigen::Vector3d &p) const
+        {
+            double best = kInfinity;
+            for (std::size_t s = 0; s < solids.size(); ++s)
+                if (distanceToBox(solidBoxes[s], p) < best)
+                    best = std::min(best, solids[s]->signedDistance(p));
+            return best;
+        }
+
+        DistanceResult closest(const Eigen::Vector3d &p) const
+        {
+            DistanceResult best;
+            best.distance = kInfinity;
+            auto consider = [&](const Obstacle &obstacle, const Eigen::AlignedBox3d &box, int index) {
+                if (distanceToBox(box, p) >= best.distance)
+                    return;
+                const DistanceResult r = obstacle.closest(p);
+                if (r.distance < best.distance)
+                {
+                    best = r;
+                    best.obstacle = index;
+                }
+            };
+            for (std::size_t s = 0; s < solids.size(); ++s)
+                consider(*solids[s], solidBoxes[s], solidIndex[s]);
+            for (std::size_t m = 0; m < meshes.size(); ++m)
+                consider(*meshes[m], meshBoxes[m], meshIndex[m]);
+            return best;
+        }
+
+        double distance(const Eigen::Vector3d &p) const
+        {
+            double best = solidDistance(p);
+            for (std::size_t m = 0; m < meshes.size(); ++m)
+                if (distanceToBox(meshBoxes[m], p) < best)
+                    best = std::min(best, meshes[m]->signedDistance(p));
+            return best;
+        }
+
+        /** Stage 1: intervals the field cannot decide go to \e undecided; false = collision proven. */
+        bool fieldStage(const CurvePiece &piece, double s0, double s1, double radius, std::vector<Interval> &undecided) const
+        {
+            const double bound = field->errorBound();
+            const double minLength = 0.25 * field->cellSize();
+            // value >= min(d, cap) - bound, so value + bound < radius <= cap proves d < radius.
+            const double provesHit = radius <= field->cap() ? radius - bound : -kInfinity;
+            auto value = [&](double s) { return field->value(pointAt(piece, s)); };
+            Interval stack[64];
+            int top = 0;
+            stack[top++] = {s0, s1, value(s0), value(s1)};
+            if (stack[0].fa < provesHit || stack[0].fb < provesHit)
+                return false;
+            while (top > 0)
+            {
+                const Interval iv = stack[--top];
+                const double length = iv.b - iv.a;
+                if (0.5 * (iv.fa + iv.fb - length) - bound >= radius)
+                    continue;
+                if (length <= minLength || top >= 62)
+                {
+                    if (!undecided.empty() && undecided.back().b == iv.a)
+                        undecided.back().b = iv.b;
+                    else
+                        undecided.push_back(iv);
+                    continue;
+                }
+                const double mid = 0.5 * (iv.a + iv.b);
+                const double fm = value(mid);
+                if (fm < provesHit)
+                    return false;
+                stack[top++] = {mid, iv.b, fm, iv.fb};
+                stack[top++] = {iv.a, mid, iv.fa, fm};
+            }
+            return true;
+        }
+
+        /** Stage 2: exact Lipschitz bisection on the solids' signed distance. */
+        bool solidsFree(const CurvePiece &piece, double a, double b, double radius) const
+        {
+            if (solids.empty())
+                return true;
+            const double minLength = radius * kTubeTolerance;
+            auto value = [&](double s) { return solidDistance(pointAt(piece, s)); };
+            std::vector<Interval> stack{{a, b, value(a), value(b)}};
+            if (stack[0].fa < radius || stack[0].fb < radius)
+                return false;
+            while (!stack.empty())
+            {
+                const Interval iv = stack.back();
+                stack.pop_back();
+                const double length = iv.b - iv.a;
+                if (0.5 * (iv.fa + iv.fb - length) >= radius)
+                    continue;
+                if (length <= minLength)
+                    return false;  // an end lies within radius * (1 + tolerance / 2)
+                const double mid = 0.5 * (iv.a + iv.b);
+                const double fm = value(mid);
+                if (fm < radius)
+                    return false;
+                stack.push_back({mid, iv.b, fm, iv.fb});
+                stack.push_back({iv.a, mid, iv.fa, fm});
+            }
+            return true;
+        }
+
+        bool capsuleHitsMeshes(const Eigen::Vector3d &from, const Eigen::Vector3d &to, double radius) const
+        {
+            if (collision)
+                return collision->capsuleHits(from, to, radius);
+            Eigen::AlignedBox3d reach(from.cwiseMin(to), from.cwiseMax(to));
+            reach.min().array() -= radius;
+            reach.max().array() += radius;
+            for (std::size_t m = 0; m < meshes.size(); ++m)
+                if (meshBoxes[m].intersects(reach) && meshes[m]->bvh().segmentWithin(from, to, radius))
+                    return true;
+            return false;
+        }
+
+        /** Stage 3: capsules (chords for arcs) against the meshes. */
+        bool meshesFree(const CurvePiece &piece, double a, double b, double radius) const
+        {
+            if (meshes.empty())
+                return true;
+            const double capsuleRadius = kCapsuleInflation * radius;
+            int chords = 1;
+            if (piece.isArc())
+            {
+                const double ratio = std::min(1.0, kSagittaFraction * radius / piece.radius);
+                const double chordAngle = 2.0 * std::acos(1.0 - ratio);
+                chords = std::max(1, static_cast<int>(std::ceil((b - a) / piece.radius / chordAngle)));
+            }
+            Eigen::Vector3d from = pointAt(piece, a);
+            for (int c = 1; c <= chords; ++c)
+            {
+                const Eigen::Vector3d to = pointAt(piece, a + (b - a) * c / chords);
+                if (capsuleHitsMeshes(from, to, capsuleRadius))
+                    return false;
+                from = to;
+            }
+            return true;
+        }
+
+        bool spanFree(const CurvePiece &piece, double s0, double s1, double radius) const
+        {
+            if (!insideBounds(piece, s0, s1, bounds))
+                return false;
+            if (solids.empty() && meshes.empty())
+                return true;
+            std::vector<Interval> undecided;
+            if (!fieldStage(piece, s0, s1, radius, undecided))
+                return false;
+            for (const Interval &iv : undecided)
+                if (!solidsFree(piece, iv.a, iv.b, radius) || !meshesFree(piece, iv.a, iv.b, radius))
+                    return false;
+            return true;
+        }
+
+        /** Branch and bound for min_s d(c(s)) to kDistanceTolerance. */
+        double minimumDistance(const CurvePiece &piece) const
+        {
+            auto value = [&](double s) { return distance(pointAt(piece, s)); };
+            std::vector<Interval> stack{{0.0, piece.length, value(0.0), value(piece.length)}};
+            double best = std::min(stack[0].fa, stack[0].fb);
+            if (!std::isfinite(best))
+                return best;
+            while (!stack.empty())
+            {
+                const Interval iv = stack.back();
+                stack.pop_back();
+                const double length = iv.b - iv.a;
+                if (0.5 * (iv.fa + iv.fb - length) >= best - kDistanceTolerance)
+                    continue;
+                const double mid = 0.5 * (iv.a + iv.b);
+                const double fm = value(mid);
+                best = std::min(best, fm);
+                stack.push_back({mid, iv.b, fm, iv.fb});
+                stack.push_back({iv.a, mid, iv.fa, fm});
+            }
+            return best;
+        }
+
+        void validatePort(const Scenario &scenario, const Pose &port, const char *key) const;
+    };
+
+    void World::Impl::validatePort(const Scenario &scenario, const Pose &port, const char *key) const
+    {
+        if (!bounds.contains(port.position))
+            throw ScenarioError(scenario.sourceFile, key, "the port lies outside the routing bounds");
+        if (obstacles.empty())
+            return;
+        // Samples of the cross-section disc, at most r/16 apart: every disc point lies within
+        // r/16/sqrt(2) of one, so a disc touching an obstacle has a sample with d <= that.
+        const double r = scenario.component.radius;
+        const double spacing = r / 16.0;
+        const double cover = spacing / std::sqrt(2.0);
+        const Eigen::Vector3d n = port.direction.normalized();
+        const Eigen::Vector3d u = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
+        const Eigen::Vector3d v = n.cross(u);
+        for (int ring = 0; ring <= 16; ++ring)
+        {
+            const double rho = r * ring / 16.0;
+            const int samples = std::max(1, static_cast<int>(std::ceil(2.0 * M_PI * rho / spacing)));
+            for (int k = 0; k < samples; ++k)
+            {
+                const double angle = 2.0 * M_PI * k / samples;
+                const Eigen::Vector3d p = port.position + rho * (std::cos(angle) * u + std::sin(angle) * v);
+                const DistanceResult hit = closest(p);
+                if (hit.distance <= cover)
+                    throw ScenarioError(scenario.sourceFile, key,
+                                        "the port's cross-section (radius " + formatNumber(r) + ") intersects " +
+                                            obstacles[hit.obstacle]->keyPath());
+            }
+        }
+    }
+
+    World::World() : impl_(std::make_unique<Impl>()) {}
+    World::~World() = default;
+
+    std::shared_ptr<const World> World::build(const Scenario &scenario, const WorldOptions &options,
+                                              const ProgressCallback &progress)
+    {
+        const auto start = Clock::now();
+        auto report = [&](const char *stage, double fraction) {
+            if (progress)
+                progress(stage, fraction);
+        };
+        if (options.fieldCellSize < 0.0 || !std::isfinite(options.fieldCellSize))
+            throw InvalidArgument("WorldOptions::fieldCellSize must be >= 0, got " + formatNumber(options.fieldCellSize));
+        if (options.fieldCap < 0.0 || !std::isfinite(options.fieldCap))
+            throw InvalidArgument("WorldOptions::fieldCap must be >= 0, got " + formatNumber(options.fieldCap));
+        if (options.threads < 0)
+            throw InvalidArgument("WorldOptions::threads must be >= 0, got " + std::to_string(options.threads));
+        const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+        const Component &component = scenario.component;
+        requireRadius(component.radius, "component.radius");
+
+        std::shared_ptr<World> world(new World());
+        Impl &impl = *world->impl_;
+        const std::string &file = scenario.sourceFile;
+        auto rethrow = [&](const ScenarioError &e) -> ScenarioError {
+            return ScenarioError(file, e.keyPath(), e.problem());
+        };
+
+        // 1. Primitives and mesh files.
+        report("load meshes", 0.0);
+        auto stageStart = Clock::now();
+        impl.obstacles.resize(scenario.obstacles.size());
+        std::vector<std::size_t> meshSpecs;
+        try
+        {
+            for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
+            {
+                const ObstacleSpec &spec = scenario.obstacles[i];
+                std::visit(
+                    [&](const auto &shape) {
+                        using T = std::decay_t<decltype(shape)>;
+                        if constexpr (std::is_same_v<T, BoxSpec>)
+                            impl.obstacles[i] = std::make_unique<BoxObstacle>(shape, spec.keyPath);
+                        else if constexpr (std::is_same_v<T, SphereSpec>)
+                            impl.obstacles[i] = std::make_unique<SphereObstacle>(shape, spec.keyPath);
+                        else if constexpr (std::is_same_v<T, CylinderSpec>)
+                            impl.obstacles[i] = std::make_unique<CylinderObstacle>(shape, spec.keyPath);
+                        else if constexpr (std::is_same_v<T, TorusSpec>)
+                            impl.obstacles[i] = std::make_unique<TorusObstacle>(shape, spec.keyPath);
+                        else
+                            meshSpecs.push_back(i);
+                    },
+                    spec.shape);
+            }
+            std::vector<TriangleMesh> meshes(meshSpecs.size());
+            detail::parallelJobs(meshSpecs.size(), threads, [&](std::size_t m) {
+                const ObstacleSpec &spec = scenario.obstacles[meshSpecs[m]];
+                meshes[m] = MeshLoader::load(std::get<MeshSpec>(spec.shape), spec.keyPath, file);
+            });
+            impl.timings.meshLoad = secondsSince(stageStart);
+
+            report("distance hierarchy", 0.2);
+            stageStart = Clock::now();
+            const bool perMesh = meshSpecs.size() >= static_cast<std::size_t>(threads);
+            auto buildOne = [&](std::size_t m) {
+                const ObstacleSpec &spec = scenario.obstacles[meshSpecs[m]];
+                impl.obstacles[meshSpecs[m]] = std::make_unique<MeshObstacle>(meshes[m], spec.keyPath, perMesh ? 1 : threads);
+                meshes[m] = TriangleMesh();
+            };
+            if (perMesh)
+                detail::parallelJobs(meshSpecs.size(), threads, buildOne);
+            else
+                for (std::size_t m = 0; m < meshSpecs.size(); ++m)
+                    buildOne(m);
+            impl.timings.distanceHierarchy = secondsSince(stageStart);
+        }
+        catch (const ScenarioError &e)
+        {
+            throw rethrow(e);
+        }
+
+        std::vector<const TriangleBvh *> surfaces;
+        for (std::size_t i = 0; i < impl.obstacles.size(); ++i)
+        {
+            const Obstacle *obstacle = impl.obstacles[i].get();
+            if (obstacle->isSolid())
+            {
+                impl.solids.push_back(obstacle);
+                impl.solidIndex.push_back(static_cast<int>(i));
+                impl.solidBoxes.push_back(obstacle->boundingBox());
+            }
+            else
+            {
+                const auto *mesh = static_cast<const MeshObstacle *>(obstacle);
+                impl.meshes.push_back(mesh);
+                impl.meshIndex.push_back(static_cast<int>(i));
+                impl.meshBoxes.push_back(mesh->boundingBox());
+                surfaces.push_back(&mesh->bvh());
+                impl.triangles += mesh->bvh().triangleCount();
+            }
+        }
+
+        // 2. Routing bounds.
+        if (scenario.bounds)
+        {
+            impl.bounds = *scenario.bounds;
+            if (!impl.bounds.min.allFinite() || !impl.bounds.max.allFinite() ||
+                (impl.bounds.min.array() >= impl.bounds.max.array()).any())
+                throw ScenarioError(file, "bounds", "min must be finite and below max on every axis");
+        }
+        else
+        {
+            Eigen::AlignedBox3d box(scenario.start.position);
+            box.extend(scenario.goal.position);
+            for (const auto &obstacle : impl.obstacles)
+                box.extend(obstacle->boundingBox());
+            const double pad = 2.0 * component.minBendRadius + component.radius;
+            impl.bounds.min = box.min().array() - pad;
+            impl.bounds.max = box.max().array() + pad;
+            if (!impl.bounds.min.allFinite() || !impl.bounds.max.allFinite())
+                throw ScenarioError(file, "bounds", "the default bounds are not finite (check the ports and obstacles)");
+        }
+
+        // 3. FCL models of the meshes.
+        report("collision models", 0.4);
+        stageStart = Clock::now();
+        if (!surfaces.empty() && options.meshBvh != MeshBvhType::Exact)
+        {
+            const std::size_t chunk = options.maxTrianglesPerModel > 0
+                                          ? options.maxTrianglesPerModel
+                                          : std::max<std::size_t>(20000, impl.triangles / (4 * static_cast<std::size_t>(threads)));
+            impl.collision = std::make_unique<detail::MeshCollisionModels>(surfaces, options.meshBvh, chunk, threads);
+        }
+        impl.timings.collisionModels = secondsSince(stageStart);
+
+        // 4. Distance field.
+        report("distance field", 0.7);
+        stageStart = Clock::now();
+        const Eigen::AlignedBox3d region(impl.bounds.min, impl.bounds.max);
+        const double tube = component.radius + std::max(0.0, component.clearance);
+        double cell = options.fieldCellSize > 0.0 ? options.fieldCellSize
+                                                  : std::min(scenario.routing.gridSpacing / 2.0, component.radius);
+        if (!std::isfinite(cell) || cell <= 0.0)
+            cell = component.radius;
+        auto capFor = [&](double h) { return options.fieldCap > 0.0 ? options.fieldCap : 4.0 * tube + 8.0 * h; };
+        auto nodesFor = [&](double h) {
+            const double pad = 2.0 * (capFor(h) + h);
+            return (std::ceil((region.sizes().x() + pad) / h) + 1) * (std::ceil((region.sizes().y() + pad) / h) + 1) *
+                   (std::ceil((region.sizes().z() + pad) / h) + 1);
+        };
+        if (options.fieldCellSize <= 0.0)
+            while (nodesFor(cell) > static_cast<double>(options.maxFieldNodes))
+                cell *= 1.25;
+        impl.field = std::make_unique<DistanceField>(region, cell, capFor(cell), impl.solids, surfaces, threads,
+                                                     options.maxFieldNodes);
+        impl.timings.distanceField = secondsSince(stageStart);
+
+        // 5. Ports.
+        impl.validatePort(scenario, scenario.start, "start.position");
+        impl.validatePort(scenario, scenario.goal, "goal.position");
+        impl.timings.total = secondsSince(start);
+        report("done", 1.0);
+        return world;
+    }
+
+    const Bounds &World::bounds() const { return impl_->bounds; }
+    std::size_t World::obstacleCount() const { return impl_->obstacles.size(); }
+    const Obstacle &World::obstacle(std::size_t index) const
+    {
+        if (index >= impl_->obstacles.size())
+            throw InvalidArgument("World::obstacle: index " + std::to_string(index) + " out of range (" +
+                                  std::to_string(impl_->obstacles.size()) + " obstacles)");
+        return *impl_->obstacles[index];
+    }
+    std::size_t World::triangleCount() const { return impl_->triangles; }
+    const World::Timings &World::timings() const { return impl_->timings; }
+
+    std::size_t World::memoryBytes() const
+    {
+        std::size_t bytes = impl_->field ? impl_->field->memoryBytes() : 0;
+        for (const MeshObstacle *mesh : impl_->meshes)
+            bytes += mesh->bvh().memoryBytes();
+        if (impl_->collision)
+            bytes += impl_->collision->memoryBytes();
+        return bytes + impl_->obstacles.size() * 256;
+    }
+
+    double World::distance(const Eigen::Vector3d &p) const { return impl_->distance(p); }
+    DistanceResult World::closest(const Eigen::Vector3d &p) const { return impl_->closest(p); }
+
+    double World::fieldDistance(const Eigen::Vector3d &p) const
+    {
+        return impl_->bounds.contains(p) ? impl_->field->value(p) : impl_->distance(p);
+    }
+    double World::fieldErrorBound() const { return impl_->field->errorBound(); }
+    double World::fieldCellSize() const { return impl_->field->cellSize(); }
+    double World::fieldCap() const { return impl_->field->cap(); }
+
+    double World::clearanceCost(const Eigen::Vector3d &p) const
+    {
+        const double d = std::max(0.0, fieldDistance(p));
+        return 1.0 / (1.0 + d * d);
+    }
+
+    bool World::isPieceFree(const CurvePiece &piece, double tubeRadius) const
+    {
+        requireRadius(tubeRadius, "tube radius");
+        return impl_->spanFree(piece, 0.0, piece.length, tubeRadius);
+    }
+
+    bool World::isSegmentFree(const ConstructionSegment &segment, double tubeRadius) const
+    {
+        requireRadius(tubeRadius, "tube radius");
+        std::array<CurvePiece, 3> pieces;
+        const int count = segment.pieces(pieces);
+        for (int i = 0; i < count; ++i)
+            if (!impl_->spanFree(pieces[i], 0.0, pieces[i].length, tubeRadius))
+                return false;
+        return true;
+    }
+
+    bool World::isRouteFree(const Route &route, double tubeRadius, double portRadius, double portLegLength) const
+    {
+        requireRadius(tubeRadius, "tube radius");
+        requireRadius(portRadius, "port radius");
+        if (!std::isfinite(portLegLength) || portLegLength < 0.0)
+            throw InvalidArgument("World::isRouteFree: portLegLength must be finite and >= 0, got " +
+                                  formatNumber(portLegLength));
+        const double total = route.length();
+        const double legEnd = std::min(portLegLength, total), legStart = std::max(total - portLegLength, legEnd);
+        double offset = 0.0;
+        for (const CurvePiece &piece : route.pieces())
+        {
+            // Cut the piece at the port-leg boundaries (global arc lengths legEnd and legStart).
+            const double cuts[4] = {offset, std::clamp(legEnd, offset, offset + piece.length),
+                                    std::clamp(legStart, offset, offset + piece.length), offset + piece.length};
+            for (int k = 0; k < 3; ++k)
+            {
+                if (cuts[k + 1] <= cuts[k] && !(k == 0 && piece.length == 0.0))
+                    continue;
+                const double radius = k == 1 ? tubeRadius : portRadius;
+                if (!impl_->spanFree(piece, cuts[k] - offset, cuts[k + 1] - offset, radius))
+                    return false;
+            }
+            offset += piece.length;
+        }
+        return true;
+    }
+
+    double World::pieceDistance(const CurvePiece &piece) const { return impl_->minimumDistance(piece); }
+
+    double World::segmentDistance(const ConstructionSegment &segment) const
+    {
+        std::array<CurvePiece, 3> pieces;
+        const int count = segment.pieces(pieces);
+        double best = kInfinity;
+        for (int i = 0; i < count; ++i)
+            best = std::min(best, impl_->minimumDistance(pieces[i]));
+        return best;
+    }
+
+    double World::routeDistance(const Route &route) const
+    {
+        double best = kInfinity;
+        for (const CurvePiece &piece : route.pieces())
+            best = std::min(best, impl_->minimumDistance(piece));
+        return best;
+    }
+}  // namespace flexroute
