@@ -8,3 +8,20 @@ endfunction()
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/steering.cpp)
   flexroute_benchmark(steering flexroute::statespace)
 endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/world.cpp)
+  flexroute_benchmark(world flexroute::scenarios assimp::assimp)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/router.cpp AND TARGET flexroute_planners)
+  flexroute_benchmark(router flexroute::planners)
+  target_compile_definitions(bench_router PRIVATE FLEXROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/refine.cpp AND TARGET flexroute_rod)
+  flexroute_benchmark(refine flexroute::rod)
+endif()
+
+if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/rod.cpp AND TARGET flexroute_rod)
+  flexroute_benchmark(rod flexroute::rod)
+endif()

@@ -1,0 +1,125 @@
+#ifndef FLEXROUTE_PLANNERS_ROADMAPSEARCH_H
+#define FLEXROUTE_PLANNERS_ROADMAPSEARCH_H
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <limits>
+#include <vector>
+
+#include "flexroute/planners/IndexedHeap.h"
+#include "flexroute/planners/Roadmap.h"
+#include "flexroute/planners/RouterResult.h"
+#include "flexroute/planners/Sweep.h"
+#include "flexroute/scenarios/Scenario.h"
+
+namespace flexroute
+{
+    /** \brief What to search: a strategy of §3.5 and, optionally, the sweep's fields for the π
+        heuristics and for the exclusion of Eq. 13. */
+    struct SearchSpec
+    {
+        SearchStrategy strategy{SearchStrategy::AStarSweep};
+        /** \brief The sweep; required by AStarSweep and BiAStar and by exclusion. */
+        const SweepResult *sweep{nullptr};
+        /** \brief Nodes whose grid point has π_SG > threshold are excluded (V_μ with threshold
+            (1 + μ)·π*); +inf disables the exclusion entirely (nodes with π_SG = inf are then kept). */
+        double threshold{std::numeric_limits<double>::infinity()};
+    };
+
+    /** \brief Limits of one search. */
+    struct SearchControl
+    {
+        std::chrono::steady_clock::time_point deadline{std::chrono::steady_clock::time_point::max()};
+        const std::atomic<bool> *cancel{nullptr};
+        std::size_t memoryLimit{std::numeric_limits<std::size_t>::max()};
+        RouterProgressCallback progress;
+        std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
+        double exclusionFactor{0.0};  ///< reported in progress only
+    };
+
+    /** \brief The outcome of one roadmap search. */
+    struct SearchOutcome
+    {
+        enum class Status
+        {
+            Found,
+            Exhausted,
+            TimeLimit,
+            MemoryLimit,
+            Cancelled
+        };
+        Status status{Status::Exhausted};
+        double cost{std::numeric_limits<double>::infinity()};
+        std::vector<RouteStep> steps;
+        std::uint64_t extractions{0};    ///< N_E
+        std::uint64_t heapSize{0};       ///< N_I (both heaps for bidirectional searches)
+        std::uint64_t nodesTouched{0};
+        std::uint64_t excludedFinite{0}; ///< neighbours skipped with finite π_SG above the threshold
+        std::uint64_t excludedInfinite{0};  ///< neighbours skipped with π_SG = inf
+    };
+
+    /** \brief One search of the routing roadmap between the virtual start node (joined to the start
+        connections) and the virtual goal node, with the strategies of the paper's §3.5:
+
+        - Dijkstra: keys g; stops when the goal is extracted. Exact.
+        - bidirectional Dijkstra: forward from the start, backward over the reversed stencil from the
+          goal, expanded alternately; stops when top_F + top_B >= the best meeting cost. Exact.
+        - A* Euclidean: h = w_L·|p - p_G| (admissible and consistent: every edge costs at least
+          w_L times the distance it advances). Exact.
+        - A* with π_G: h = π_G(p) of the sweep (w_L·|p - p_G| where π_G = inf). Not admissible (the
+          26-connected grid metric overestimates Euclidean distances by up to about 8 %), so the route
+          may be slightly more expensive than the optimum; never cheaper.
+        - bidirectional A* with π_G forward and π_S backward; stops when either top key >= the best
+          meeting cost (exact for admissible heuristics, near-optimal with these).
+
+        Start connections are tested against the world lazily, when their node is first extracted
+        (unidirectional searches); bidirectional searches test all port connections up front.
+        Closed nodes are never reopened. Ties are broken by slot number, so results are deterministic.
+        Neighbours outside the grid, outside V_μ or closed are skipped before their edge is tested;
+        an edge is also skipped untested when its geometric lower bound cannot improve the neighbour. */
+    class RoadmapSearch
+    {
+    public:
+        /** \brief \throws InvalidArgument if the strategy or the exclusion needs the sweep and
+            spec.sweep is null. */
+        RoadmapSearch(Roadmap &roadmap, const SearchSpec &spec);
+
+        /** \brief Runs the search. */
+        SearchOutcome run(const SearchControl &control);
+
+    private:
+        struct Side
+        {
+            std::vector<double> g;
+            std::vector<std::uint32_t> parent;
+            std::vector<std::int32_t> via;  // >= 0: stencil edge; <= -2: port connection -(i+2); kDirect
+            std::vector<std::uint8_t> closed;
+            IndexedHeap heap;
+            bool forward{true};
+            int heuristic{0};  // 0 none, 1 Euclidean, 2 sweep field
+        };
+
+        void prepare(Side &side, bool forward, int heuristic, std::uint32_t source);
+        void grow(Side &side);
+        double heuristic(const Side &side, std::uint32_t slot) const;
+        bool excluded(std::int64_t point, SearchOutcome &outcome) const;
+        void relax(Side &side, Side *other, std::uint32_t from, std::uint32_t to, double cost, std::int32_t via,
+                   SearchOutcome &outcome);
+        void expandForward(Side &side, Side *other, std::uint32_t u, SearchOutcome &outcome);
+        void expandBackward(Side &side, Side *other, std::uint32_t u, SearchOutcome &outcome);
+        bool startConnectionHolds(Side &side, std::uint32_t u);
+        std::vector<RouteStep> forwardSteps(const Side &side, std::uint32_t to) const;
+        std::vector<RouteStep> backwardSteps(const Side &side, std::uint32_t from) const;
+        std::size_t memoryBytes(const Side &side) const;
+
+        Roadmap &roadmap_;
+        SearchSpec spec_;
+        Eigen::Vector3d startPosition_;
+        Eigen::Vector3d goalPosition_;
+        double best_{std::numeric_limits<double>::infinity()};
+        std::uint32_t meeting_{0};
+    };
+}  // namespace flexroute
+
+#endif

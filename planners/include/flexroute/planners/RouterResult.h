@@ -1,0 +1,71 @@
+#ifndef FLEXROUTE_PLANNERS_ROUTERRESULT_H
+#define FLEXROUTE_PLANNERS_ROUTERRESULT_H
+
+#include <cstddef>
+#include <cstdint>
+#include <functional>
+#include <string>
+
+#include "flexroute/statespace/Route.h"
+
+namespace flexroute
+{
+    /** \brief How a routing attempt ended. */
+    enum class RouterStatus
+    {
+        Solved,       ///< the cheapest route found on the (possibly μ-restricted) roadmap
+        NoRoute,      ///< the roadmap at this resolution holds no route (the reachable part was exhausted)
+        TimeLimit,    ///< the time limit ran out first
+        MemoryLimit,  ///< the roadmap outgrew RouterSettings::memoryLimit
+        Cancelled     ///< the cancellation flag was raised
+    };
+
+    /** \brief "solved", "no_route", "time_limit", "memory_limit", "cancelled". */
+    const char *toString(RouterStatus status);
+
+    /** \brief The statistics of the paper's Table 1 and the time of each phase. */
+    struct RouterStats
+    {
+        std::uint64_t heapExtractions{0};  ///< N_E, summed over all searches of the solve
+        std::uint64_t heapSize{0};         ///< N_I: heap size(s) at the termination of the last search
+        std::uint64_t nodesTouched{0};     ///< nodes given a cost (all searches)
+        std::uint64_t edgesChecked{0};     ///< roadmap edge placements tested against the world
+        std::uint64_t sweepEdgesChecked{0};///< straight grid edges tested by the R³ sweep
+        std::uint64_t roadmapNodes{0};     ///< distinct roadmap nodes created
+        std::uint64_t routeNodes{0};       ///< roadmap nodes on the returned route
+        std::size_t roadmapBytes{0};       ///< memory held by the roadmap at the end
+        int searches{0};                   ///< searches run (μ iterations + completeness pass)
+        double exclusionFactor{0.0};       ///< μ of the successful search (0 when no exclusion)
+        double sweepOptimum{0.0};          ///< π* of the sweep (+inf when p_G is unreachable on G_p)
+        double prepareTime{0.0};           ///< [s] grids, stencil, port connections
+        double sweepTime{0.0};             ///< [s] the R³ sweep
+        double searchTime{0.0};            ///< [s] all roadmap searches
+        double totalTime{0.0};             ///< [s]
+    };
+
+    /** \brief The answer of NominalRouter::solve. */
+    struct RouterResult
+    {
+        RouterStatus status{RouterStatus::NoRoute};
+        std::string message;  ///< why, when not solved; notes otherwise
+        Route route;          ///< from the start port to the goal port when solved
+        double cost{0.0};     ///< Eq. 12 of the route when solved
+        RouterStats stats;
+        /** \brief status == Solved. */
+        bool solved() const { return status == RouterStatus::Solved; }
+    };
+
+    /** \brief Progress reported during a solve (the router never prints). */
+    struct RouterProgress
+    {
+        const char *phase{""};  ///< "prepare", "sweep", "search", "done"
+        std::uint64_t heapExtractions{0};
+        double exclusionFactor{0.0};
+        double elapsed{0.0};    ///< [s] since solve started
+    };
+
+    /** \brief Receives progress; called from the solving thread. */
+    using RouterProgressCallback = std::function<void(const RouterProgress &)>;
+}  // namespace flexroute
+
+#endif

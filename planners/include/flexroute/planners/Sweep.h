@@ -1,0 +1,84 @@
+#ifndef FLEXROUTE_PLANNERS_SWEEP_H
+#define FLEXROUTE_PLANNERS_SWEEP_H
+
+#include <atomic>
+#include <chrono>
+#include <cstdint>
+#include <vector>
+
+#include <Eigen/Core>
+
+#include "flexroute/planners/RoutingEnvironment.h"
+#include "flexroute/planners/SpatialGrid.h"
+#include "flexroute/scenarios/Scenario.h"
+
+namespace flexroute
+{
+    /** \brief The cost fields of the R³ sweep. */
+    struct SweepResult
+    {
+        enum class Status
+        {
+            Complete,
+            TimeLimit,
+            Cancelled
+        };
+        Status status{Status::Complete};
+        std::vector<double> fromStart;  ///< π_S per grid point (+inf where unreachable)
+        std::vector<double> fromGoal;   ///< π_G per grid point (+inf where unreachable)
+        double optimum{0.0};            ///< π* = min over grid points of π_S + π_G (+inf if none)
+        double largestFinite{0.0};      ///< the largest finite π_SG
+        std::uint64_t edgesChecked{0};  ///< straight grid edges tested against the world
+
+        /** \brief π_SG(p) = π_S(p) + π_G(p) (+inf when either is). */
+        double combined(std::int64_t point) const { return fromStart[point] + fromGoal[point]; }
+    };
+
+    /** \brief The R³ sweep of the paper's §3.6.1: Dijkstra on the 26-connected spatial grid G_p
+        (an edge joins a point to each of its 26 neighbours when the straight tube between them is
+        free) from p_S and from p_G, run in two threads, giving π_S, π_G and π_SG.
+
+        Edge cost: w_L·length + w_φ·A·∫φ ds, the roadmap's Eq. 12 without the per-segment w_N (which
+        would make the fields count grid steps rather than construction segments). A port off the
+        grid is joined by straight segments to the (up to 8) corners of its grid cell. The two
+        threads share one validity cache of the grid edges (atomic bit masks), so each grid edge is
+        tested at most about once. With RoutingEnvironment::distance, each grid point's distance is
+        computed once and most grid edges are decided by the Lipschitz bound without a tube test. */
+    class Sweep
+    {
+    public:
+        /** \brief \e area is the tube cross-section A used with w_φ; \e clearanceStep the quadrature step. */
+        Sweep(const SpatialGrid &grid, const RoutingEnvironment &environment, const RoutingWeights &weights,
+              double area, double clearanceStep);
+
+        /** \brief Runs both sweeps. Stops early (status TimeLimit / Cancelled) when \e deadline
+            passes or \e *cancel becomes true (cancel may be null).
+            \throws whatever the environment's functions throw. */
+        SweepResult run(const Eigen::Vector3d &start, const Eigen::Vector3d &goal,
+                        std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel) const;
+
+        /** \brief Bytes the sweep needs for the grid (checked against the memory cap up front). */
+        static std::size_t memoryEstimate(const SpatialGrid &grid);
+
+    private:
+        SweepResult::Status field(const Eigen::Vector3d &source, std::vector<double> &cost,
+                                  std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel,
+                                  std::uint64_t &checked) const;
+        double edgeCost(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
+        double pointDistance(std::int64_t point, const Eigen::Vector3i &c) const;
+        bool gridEdgeFree(std::int64_t point, const Eigen::Vector3i &c, int neighbour, std::uint64_t &checked) const;
+
+        const SpatialGrid &grid_;
+        const RoutingEnvironment &environment_;
+        RoutingWeights weights_;
+        double area_;
+        double clearanceStep_;
+        std::vector<Eigen::Vector3i> neighbours_;  // 26 offsets; the first 13 are the "positive" half
+        std::vector<int> opposite_;
+        mutable std::vector<std::atomic<std::uint32_t>> checkedMask_;
+        mutable std::vector<std::atomic<std::uint32_t>> freeMask_;
+        mutable std::vector<std::atomic<float>> pointDistance_;  // NaN = not yet computed
+    };
+}  // namespace flexroute
+
+#endif

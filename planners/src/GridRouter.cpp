@@ -1,0 +1,248 @@
+#include "flexroute/planners/GridRouter.h"
+
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <thread>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/goals/GoalState.h>
+#include <ompl/geometric/PathGeometric.h>
+
+#include "flexroute/statespace/Errors.h"
+#include "flexroute/statespace/RouteStateSpace.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        const RouteStateSpace &routeSpace(const ompl::base::SpaceInformationPtr &si)
+        {
+            const auto *space = dynamic_cast<const RouteStateSpace *>(si->getStateSpace().get());
+            if (!space)
+                throw InvalidArgument("GridRouter needs a RouteStateSpace, got state space '" +
+                                      si->getStateSpace()->getName() + "'");
+            return *space;
+        }
+
+        Bounds spaceBounds(const RouteStateSpace &space)
+        {
+            const ompl::base::RealVectorBounds &b = space.getBounds();
+            Bounds bounds;
+            for (int axis = 0; axis < 3; ++axis)
+            {
+                bounds.min[axis] = b.low[static_cast<std::size_t>(axis)];
+                bounds.max[axis] = b.high[static_cast<std::size_t>(axis)];
+            }
+            return bounds;
+        }
+    }  // namespace
+
+    GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingEnvironment environment,
+                           RouterSettings settings)
+      : ompl::base::Planner(si, "GridRouter")
+      , environment_(std::move(environment))
+      , settings_(std::move(settings))
+      , bestCost_(std::numeric_limits<double>::infinity())
+    {
+        routeSpace(si);
+        settings_.validate();
+        specs_.approximateSolutions = false;
+        specs_.optimizingPaths = true;
+        specs_.multithreaded = false;
+        declareParameters();
+    }
+
+    GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, RouterSettings settings)
+      : GridRouter(si, RoutingEnvironment{}, std::move(settings))
+    {
+        ownEnvironment_ = true;
+    }
+
+    GridRouter::~GridRouter()
+    {
+        freeMemory();
+    }
+
+    void GridRouter::declareParameters()
+    {
+        declareParam<double>("grid_spacing", this, &GridRouter::setGridSpacing, &GridRouter::getGridSpacing,
+                             "0.5:0.5:100.");
+        declareParam<int>("direction_resolution", this, &GridRouter::setDirectionResolution,
+                          &GridRouter::getDirectionResolution, "1:1:3");
+        declareParam<int>("strategy", this, &GridRouter::setStrategy, &GridRouter::getStrategy, "0:1:4");
+        declareParam<bool>("sweep", this, &GridRouter::setSweep, &GridRouter::getSweep, "0,1");
+        declareParam<double>("weight_length", this, &GridRouter::setLengthWeight, &GridRouter::getLengthWeight,
+                             "0.:0.1:10.");
+        declareParam<double>("weight_clearance", this, &GridRouter::setClearanceWeight,
+                             &GridRouter::getClearanceWeight, "0.:0.1:10.");
+        declareParam<double>("weight_segments", this, &GridRouter::setSegmentWeight, &GridRouter::getSegmentWeight,
+                             "0.:0.1:100.");
+        declareParam<double>("exclusion_start", this, &GridRouter::setExclusionStart,
+                             &GridRouter::getExclusionStart, "0.:0.1:10.");
+        declareParam<double>("exclusion_step", this, &GridRouter::setExclusionStep, &GridRouter::getExclusionStep,
+                             "0.01:0.01:1.");
+        addPlannerProgressProperty("best cost REAL", [this]() { return std::to_string(bestCost_.load()); });
+        addPlannerProgressProperty("expansions INTEGER", [this]() { return std::to_string(expansions_.load()); });
+    }
+
+    void GridRouter::setStrategy(int s)
+    {
+        if (s < 0 || s > 4)
+            throw InvalidArgument("GridRouter strategy " + std::to_string(s) + " is not in 0..4");
+        settings_.strategy = static_cast<SearchStrategy>(s);
+    }
+
+    RoutingEnvironment GridRouter::environmentFromValidityChecker() const
+    {
+        const RouteStateSpace &space = routeSpace(si_);
+        RoutingEnvironment environment;
+        environment.bounds = spaceBounds(space);
+        const ompl::base::SpaceInformationPtr si = si_;
+        const double step = std::max(1e-6, space.getLongestValidSegmentLength());
+        environment.isSegmentFree = [si, step](const ConstructionSegment &segment) {
+            ompl::base::State *state = si->allocState();
+            const int n = std::max(1, static_cast<int>(std::ceil(segment.length() / step)));
+            bool free = true;
+            for (int i = 0; i <= n && free; ++i)
+            {
+                const CurvePoint p = segment.evaluate(segment.length() * i / n);
+                PoseStateSpace::setPose(state, p.position, p.tangent);
+                free = si->isValid(state);
+            }
+            si->freeState(state);
+            return free;
+        };
+        return environment;
+    }
+
+    void GridRouter::setup()
+    {
+        ompl::base::Planner::setup();
+        routeSpace(si_);
+        if (ownEnvironment_)
+            environment_ = environmentFromValidityChecker();
+        if (!std::isfinite(environment_.bounds.min.sum()) || (environment_.bounds.max - environment_.bounds.min).minCoeff() <= 0.0)
+            environment_.bounds = spaceBounds(routeSpace(si_));
+    }
+
+    void GridRouter::freeMemory()
+    {
+        for (ompl::base::State *s : exploredStates_)
+            si_->freeState(s);
+        exploredStates_.clear();
+        for (ompl::base::State *s : pathStates_)
+            si_->freeState(s);
+        pathStates_.clear();
+    }
+
+    void GridRouter::clear()
+    {
+        ompl::base::Planner::clear();
+        freeMemory();
+        result_ = RouterResult{};
+        bestCost_ = std::numeric_limits<double>::infinity();
+        expansions_ = 0;
+    }
+
+    ompl::base::PlannerStatus GridRouter::solve(const ompl::base::PlannerTerminationCondition &ptc)
+    {
+        checkValidity();
+        const ompl::base::State *start = pis_.nextStart();
+        if (!start)
+            return ompl::base::PlannerStatus::INVALID_START;
+        const auto *goal = dynamic_cast<const ompl::base::GoalState *>(pdef_->getGoal().get());
+        if (!goal)
+            return ompl::base::PlannerStatus::UNRECOGNIZED_GOAL_TYPE;
+        freeMemory();
+
+        std::atomic<bool> cancel{false};
+        std::atomic<bool> done{false};
+        std::thread watcher([&]() {
+            while (!done.load())
+            {
+                if (ptc())
+                {
+                    cancel = true;
+                    return;
+                }
+                std::this_thread::sleep_for(std::chrono::milliseconds(1));
+            }
+        });
+        NominalRouter router(environment_, RouteStateSpace::steeringPose(start),
+                             RouteStateSpace::steeringPose(goal->getState()), settings_);
+        try
+        {
+            result_ = router.solve(&cancel, [this](const RouterProgress &p) { expansions_ = p.heapExtractions; });
+        }
+        catch (...)
+        {
+            done = true;
+            watcher.join();
+            throw;
+        }
+        done = true;
+        watcher.join();
+        expansions_ = result_.stats.heapExtractions;
+
+        if (const Roadmap *roadmap = router.roadmap())
+            for (std::size_t slot = 2; slot < roadmap->slotCount(); ++slot)
+            {
+                const std::uint64_t node = roadmap->nodeOfSlot(static_cast<std::uint32_t>(slot));
+                ompl::base::State *state = si_->allocState();
+                PoseStateSpace::setPose(state, roadmap->grid().position(roadmap->grid().coordinates(roadmap->pointOf(node))),
+                                        roadmap->directions().unit(roadmap->directionOf(node)));
+                exploredStates_.push_back(state);
+            }
+
+        if (!result_.solved())
+        {
+            OMPL_INFORM("%s: %s (%s)", getName().c_str(), toString(result_.status), result_.message.c_str());
+            return result_.status == RouterStatus::NoRoute ? ompl::base::PlannerStatus::ABORT
+                                                           : ompl::base::PlannerStatus::TIMEOUT;
+        }
+        bestCost_ = result_.cost;
+        auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
+        const auto addPose = [&](const Pose &pose) {
+            ompl::base::State *state = si_->allocState();
+            PoseStateSpace::setPose(state, pose);
+            pathStates_.push_back(state);
+            path->append(state);
+        };
+        addPose(result_.route.startPose());
+        const std::vector<ConstructionSegment> &segments = result_.route.segments();
+        for (std::size_t i = 0; i < segments.size(); ++i)
+        {
+            // Consecutive lines are one straight run: keep only its ends.
+            const bool mergeWithNext = i + 1 < segments.size() && segments[i].isLine() && segments[i + 1].isLine();
+            if (!mergeWithNext)
+                addPose(segments[i].endPose());
+        }
+        pdef_->addSolutionPath(path, false, 0.0, getName());
+        return ompl::base::PlannerStatus::EXACT_SOLUTION;
+    }
+
+    void GridRouter::getPlannerData(ompl::base::PlannerData &data) const
+    {
+        ompl::base::Planner::getPlannerData(data);
+        data.properties["best cost REAL"] = std::to_string(bestCost_.load());
+        data.properties["expansions INTEGER"] = std::to_string(result_.stats.heapExtractions);
+        data.properties["heap size INTEGER"] = std::to_string(result_.stats.heapSize);
+        data.properties["edges checked INTEGER"] = std::to_string(result_.stats.edgesChecked);
+        data.properties["sweep time REAL"] = std::to_string(result_.stats.sweepTime);
+        data.properties["search time REAL"] = std::to_string(result_.stats.searchTime);
+        for (const ompl::base::State *s : exploredStates_)
+            data.addVertex(ompl::base::PlannerDataVertex(s));
+        if (pathStates_.empty())
+            return;
+        data.addStartVertex(ompl::base::PlannerDataVertex(pathStates_.front()));
+        for (std::size_t i = 1; i < pathStates_.size(); ++i)
+        {
+            const ompl::base::PlannerDataVertex vertex(pathStates_[i]);
+            if (i + 1 == pathStates_.size())
+                data.addGoalVertex(vertex);
+            data.addEdge(ompl::base::PlannerDataVertex(pathStates_[i - 1]), vertex);
+        }
+    }
+}  // namespace flexroute

@@ -1,0 +1,324 @@
+#include "flexroute/planners/Roadmap.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <set>
+
+#include "flexroute/statespace/Errors.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        constexpr double kPi = 3.14159265358979323846;
+
+        RouterSettings validated(const RouterSettings &settings)
+        {
+            settings.validate();
+            return settings;
+        }
+    }  // namespace
+
+    Roadmap::Roadmap(RoutingEnvironment environment, const Pose &start, const Pose &goal, const RouterSettings &settings)
+      : environment_(std::move(environment))
+      , start_(Pose::make(start.position, start.direction))
+      , goal_(Pose::make(goal.position, goal.direction))
+      , settings_(validated(settings))
+      , grid_(environment_.bounds, settings_.gridSpacing)
+      , directions_(settings_.directionResolution)
+      , stencil_(directions_, settings_.rules, settings_.gridSpacing)
+      , steering_(settings_.rules)
+      , directionCount_(static_cast<std::uint64_t>(directions_.size()))
+      , area_(kPi * settings_.tubeRadius * settings_.tubeRadius)
+      , clearanceStep_(settings_.clearanceStep > 0.0 ? settings_.clearanceStep : settings_.gridSpacing / 4.0)
+    {
+        if (!environment_.isSegmentFree)
+            throw InvalidArgument("routing environment: isSegmentFree is required");
+        if (settings_.weights.clearance > 0.0 && !environment_.clearanceCost)
+            throw InvalidArgument("routing environment: clearanceCost is required when the clearance weight " +
+                                  formatNumber(settings_.weights.clearance) + " > 0");
+        if (!environment_.isPortSegmentFree)
+            environment_.isPortSegmentFree = environment_.isSegmentFree;
+        if (!grid_.inBounds(start_.position))
+            throw InvalidArgument("start port is outside the routing bounds");
+        if (!grid_.inBounds(goal_.position))
+            throw InvalidArgument("goal port is outside the routing bounds");
+        lowerBound_.resize(directions_.size());
+        for (int d = 0; d < directions_.size(); ++d)
+            for (const StencilEdge &edge : stencil_.edges(d))
+                lowerBound_[d].push_back(settings_.weights.length * edge.length + settings_.weights.segments);
+    }
+
+    std::uint32_t Roadmap::slot(std::uint64_t node)
+    {
+        bool created = false;
+        const std::uint32_t s = table_.insert(node, created);
+        if (created)
+        {
+            slotNode_.push_back(node);
+            cacheBlock_.push_back(kNoSlot);
+        }
+        return s + 2;
+    }
+
+    ConstructionSegment Roadmap::placedEdge(std::uint64_t node, int k) const
+    {
+        const Eigen::Vector3i point = grid_.coordinates(pointOf(node));
+        return stencil_.edges(directionOf(node))[k].segment.translated(grid_.position(point));
+    }
+
+    double Roadmap::edgeCost(std::uint32_t slot, int k)
+    {
+        const std::size_t perBlock = static_cast<std::size_t>(stencil_.edgesPerDirection());
+        std::uint32_t &block = cacheBlock_[slot - 2];
+        if (block == kNoSlot)
+        {
+            block = static_cast<std::uint32_t>(validity_.size() / perBlock);
+            validity_.resize(validity_.size() + perBlock, 0);
+            if (settings_.weights.clearance > 0.0)
+                clearance_.resize(clearance_.size() + perBlock, 0.0);
+        }
+        const std::size_t at = static_cast<std::size_t>(block) * perBlock + static_cast<std::size_t>(k);
+        if (validity_[at] == 0)
+        {
+            const ConstructionSegment segment = placedEdge(nodeOfSlot(slot), k);
+            ++edgesChecked_;
+            const bool free = insideBounds(segment) && environment_.isSegmentFree(segment);
+            validity_[at] = free ? 1 : 2;
+            if (free && settings_.weights.clearance > 0.0)
+                clearance_[at] = clearanceIntegral(segment);
+        }
+        if (validity_[at] == 2)
+            return kInf;
+        const int direction = directionOf(nodeOfSlot(slot));
+        double cost = lowerBound_[direction][k];
+        if (settings_.weights.clearance > 0.0)
+            cost += settings_.weights.clearance * area_ * clearance_[at];
+        return cost;
+    }
+
+    double Roadmap::clearanceIntegral(const ConstructionSegment &segment) const
+    {
+        const double length = segment.length();
+        if (length <= 0.0)
+            return 0.0;
+        const int intervals = 2 * std::max(1, static_cast<int>(std::ceil(length / (2.0 * clearanceStep_))));
+        const double step = length / intervals;
+        double sum = environment_.clearanceCost(segment.evaluate(0.0).position) +
+                     environment_.clearanceCost(segment.evaluate(length).position);
+        for (int i = 1; i < intervals; ++i)
+            sum += (i % 2 == 1 ? 4.0 : 2.0) * environment_.clearanceCost(segment.evaluate(i * step).position);
+        return sum * step / 3.0;
+    }
+
+    double Roadmap::segmentCost(const ConstructionSegment &segment) const
+    {
+        double cost = settings_.weights.length * segment.length() + settings_.weights.segments;
+        if (settings_.weights.clearance > 0.0)
+            cost += settings_.weights.clearance * area_ * clearanceIntegral(segment);
+        return cost;
+    }
+
+    bool Roadmap::insideBounds(const ConstructionSegment &segment) const
+    {
+        return grid_.inBounds(segment.start()) && grid_.inBounds(segment.end()) && grid_.inBounds(segment.corner());
+    }
+
+    double Roadmap::connectionCost(const SteeredPath &path) const
+    {
+        double cost = 0.0;
+        for (int i = 0; i < path.count; ++i)
+            cost += segmentCost(path.segments[i]);
+        return cost;
+    }
+
+    bool Roadmap::connectionFree(const SteeredPath &path, bool isStart) const
+    {
+        for (int i = 0; i < path.count; ++i)
+        {
+            const ConstructionSegment &segment = path.segments[i];
+            if (!insideBounds(segment))
+                return false;
+            const bool atPort = isStart ? i == 0 : i == path.count - 1;
+            const bool free = atPort ? environment_.isPortSegmentFree(segment) : environment_.isSegmentFree(segment);
+            if (!free)
+                return false;
+        }
+        return true;
+    }
+
+    std::vector<PortConnection> Roadmap::connectPort(const Pose &port, bool isStart) const
+    {
+        std::vector<PortConnection> connections;
+        const std::optional<Eigen::Vector3i> onGrid = grid_.gridPointAt(port.position);
+        const int onDirection = directions_.find(port.direction);
+        if (onGrid && onDirection >= 0)
+        {
+            PortConnection identity;
+            identity.node = nodeId(grid_.index(*onGrid), onDirection);
+            identity.path.kind = SteeredPath::Kind::Identity;
+            identity.path.count = 0;
+            identity.path.length = 0.0;
+            connections.push_back(identity);
+            return connections;
+        }
+
+        const double h = grid_.spacing();
+        double largestRadius = settings_.rules.bendRadii().back();
+        const double reach = settings_.portReach > 0.0
+                                 ? settings_.portReach
+                                 : 4.0 * h + 2.0 * largestRadius + settings_.rules.minStraightLength();
+        // Ahead of the start port along its direction; behind the goal port.
+        const Eigen::Vector3d ray = isStart ? port.direction : Eigen::Vector3d(-port.direction);
+        std::set<std::int64_t> points;
+        for (double s = 0.0; s <= reach + 1e-9; s += h / 2.0)
+        {
+            const Eigen::Vector3i centre = grid_.nearest(port.position + s * ray);
+            for (int dx = -1; dx <= 1; ++dx)
+                for (int dy = -1; dy <= 1; ++dy)
+                    for (int dz = -1; dz <= 1; ++dz)
+                    {
+                        const Eigen::Vector3i c = centre + Eigen::Vector3i(dx, dy, dz);
+                        if (grid_.contains(c))
+                            points.insert(grid_.index(c));
+                    }
+        }
+        std::vector<int> candidateDirections;
+        const double cosLimit = std::cos(settings_.portAngle);
+        const int nearestDirection = directions_.nearest(port.direction);
+        for (int d = 0; d < directions_.size(); ++d)
+            if (d == nearestDirection || directions_.unit(d).dot(port.direction) >= cosLimit)
+                candidateDirections.push_back(d);
+
+        for (std::int64_t point : points)
+        {
+            const Eigen::Vector3d position = grid_.position(grid_.coordinates(point));
+            for (int d : candidateDirections)
+            {
+                const Pose node{position, directions_.unit(d)};
+                const SteeredPath path = isStart ? steering_.steer(port, node) : steering_.steer(node, port);
+                if (!path.connected() || path.kind == SteeredPath::Kind::Identity)
+                    continue;
+                // Loops around the port are never useful and cost collision checks.
+                const double distance = (position - port.position).norm();
+                if (path.length > 1.5 * distance + 2.0 * settings_.rules.minStraightLength() + h)
+                    continue;
+                bool inside = true;
+                for (int i = 0; i < path.count && inside; ++i)
+                    inside = insideBounds(path.segments[i]);
+                if (!inside)
+                    continue;
+                PortConnection connection;
+                connection.node = nodeId(point, d);
+                connection.cost = connectionCost(path);
+                connection.path = path;
+                connections.push_back(connection);
+            }
+        }
+        return connections;
+    }
+
+    void Roadmap::connectPorts()
+    {
+        startConnections_ = connectPort(start_, true);
+        goalConnections_ = connectPort(goal_, false);
+        startIndex_.clear();
+        goalIndex_.clear();
+        for (std::size_t i = 0; i < startConnections_.size(); ++i)
+            startIndex_.emplace_back(startConnections_[i].node, static_cast<int>(i));
+        for (std::size_t i = 0; i < goalConnections_.size(); ++i)
+            goalIndex_.emplace_back(goalConnections_[i].node, static_cast<int>(i));
+        std::sort(startIndex_.begin(), startIndex_.end());
+        std::sort(goalIndex_.begin(), goalIndex_.end());
+        startValidity_.assign(startConnections_.size(), 0);
+        goalValidity_.assign(goalConnections_.size(), 0);
+        direct_.reset();
+        const SteeredPath path = steering_.steer(start_, goal_);
+        if (path.connected() && path.kind != SteeredPath::Kind::Identity)
+        {
+            // The only segment of a one-segment path touches both ports.
+            bool free = true;
+            for (int i = 0; i < path.count && free; ++i)
+            {
+                const ConstructionSegment &segment = path.segments[i];
+                const bool atPort = i == 0 || i == path.count - 1;
+                free = insideBounds(segment) &&
+                       (atPort ? environment_.isPortSegmentFree(segment) : environment_.isSegmentFree(segment));
+            }
+            if (free)
+                direct_ = PortConnection{0, connectionCost(path), path};
+        }
+    }
+
+    bool Roadmap::startConnectionFree(int index)
+    {
+        std::uint8_t &state = startValidity_.at(static_cast<std::size_t>(index));
+        if (state == 0)
+        {
+            ++edgesChecked_;
+            state = connectionFree(startConnections_[static_cast<std::size_t>(index)].path, true) ? 1 : 2;
+        }
+        return state == 1;
+    }
+
+    bool Roadmap::goalConnectionFree(int index)
+    {
+        std::uint8_t &state = goalValidity_.at(static_cast<std::size_t>(index));
+        if (state == 0)
+        {
+            ++edgesChecked_;
+            state = connectionFree(goalConnections_[static_cast<std::size_t>(index)].path, false) ? 1 : 2;
+        }
+        return state == 1;
+    }
+
+    void Roadmap::validateConnections()
+    {
+        for (std::size_t i = 0; i < startConnections_.size(); ++i)
+            startConnectionFree(static_cast<int>(i));
+        for (std::size_t j = 0; j < goalConnections_.size(); ++j)
+            goalConnectionFree(static_cast<int>(j));
+    }
+
+    int Roadmap::connectionIndex(const std::vector<std::pair<std::uint64_t, int>> &index, std::uint64_t node)
+    {
+        const auto it = std::lower_bound(index.begin(), index.end(), std::make_pair(node, std::numeric_limits<int>::min()));
+        return it != index.end() && it->first == node ? it->second : -1;
+    }
+
+    Route Roadmap::buildRoute(const std::vector<RouteStep> &steps) const
+    {
+        Route route;
+        const auto appendPath = [&route](const SteeredPath &path) {
+            for (int i = 0; i < path.count; ++i)
+                route.append(path.segments[i]);
+        };
+        for (const RouteStep &step : steps)
+        {
+            switch (step.kind)
+            {
+                case RouteStep::Kind::StartPort:
+                    appendPath(startConnections_.at(static_cast<std::size_t>(step.index)).path);
+                    break;
+                case RouteStep::Kind::GoalPort:
+                    appendPath(goalConnections_.at(static_cast<std::size_t>(step.index)).path);
+                    break;
+                case RouteStep::Kind::Direct:
+                    appendPath(direct_.value().path);
+                    break;
+                case RouteStep::Kind::Edge:
+                    route.append(placedEdge(step.node, step.index));
+                    break;
+            }
+        }
+        return route;
+    }
+
+    std::size_t Roadmap::memoryBytes() const
+    {
+        return table_.memoryBytes() + slotNode_.capacity() * sizeof(std::uint64_t) +
+               cacheBlock_.capacity() * sizeof(std::uint32_t) + validity_.capacity() + clearance_.capacity() * sizeof(double);
+    }
+}  // namespace flexroute

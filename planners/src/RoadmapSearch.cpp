@@ -1,0 +1,426 @@
+#include "flexroute/planners/RoadmapSearch.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "flexroute/statespace/Errors.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+        constexpr std::int32_t kNoVia = -1;
+        constexpr std::int32_t kDirect = std::numeric_limits<std::int32_t>::min();
+
+        bool isBidirectional(SearchStrategy strategy)
+        {
+            return strategy == SearchStrategy::BiDijkstra || strategy == SearchStrategy::BiAStar;
+        }
+
+        int heuristicKind(SearchStrategy strategy)
+        {
+            switch (strategy)
+            {
+                case SearchStrategy::AStarEuclid:
+                    return 1;
+                case SearchStrategy::AStarSweep:
+                case SearchStrategy::BiAStar:
+                    return 2;
+                default:
+                    return 0;
+            }
+        }
+
+        std::int32_t portVia(int index) { return -(index + 2); }
+        int portIndex(std::int32_t via) { return -(via + 2); }
+    }  // namespace
+
+    RoadmapSearch::RoadmapSearch(Roadmap &roadmap, const SearchSpec &spec)
+      : roadmap_(roadmap), spec_(spec), startPosition_(roadmap.start().position), goalPosition_(roadmap.goal().position)
+    {
+        if (!spec.sweep && (heuristicKind(spec.strategy) == 2 || std::isfinite(spec.threshold)))
+            throw InvalidArgument(std::string("search strategy ") + toString(spec.strategy) +
+                                  " with these options needs the R3 sweep fields");
+    }
+
+    void RoadmapSearch::prepare(Side &side, bool forward, int heuristic, std::uint32_t source)
+    {
+        const std::size_t n = roadmap_.slotCount();
+        side.g.assign(n, kInf);
+        side.parent.assign(n, 0);
+        side.via.assign(n, kNoVia);
+        side.closed.assign(n, 0);
+        side.heap.clear();
+        side.forward = forward;
+        side.heuristic = heuristic;
+        side.g[source] = 0.0;
+        side.heap.push(source, 0.0);
+    }
+
+    void RoadmapSearch::grow(Side &side)
+    {
+        const std::size_t n = roadmap_.slotCount();
+        if (side.g.size() >= n)
+            return;
+        const std::size_t size = std::max(n, side.g.size() + side.g.size() / 2);
+        side.g.resize(size, kInf);
+        side.parent.resize(size, 0);
+        side.via.resize(size, kNoVia);
+        side.closed.resize(size, 0);
+    }
+
+    double RoadmapSearch::heuristic(const Side &side, std::uint32_t slot) const
+    {
+        if (side.heuristic == 0 || slot < 2)
+            return 0.0;
+        const std::int64_t point = roadmap_.pointOf(roadmap_.nodeOfSlot(slot));
+        if (side.heuristic == 2)
+        {
+            const double field = side.forward ? spec_.sweep->fromGoal[point] : spec_.sweep->fromStart[point];
+            if (std::isfinite(field))
+                return field;
+        }
+        const Eigen::Vector3d p = roadmap_.grid().position(roadmap_.grid().coordinates(point));
+        return roadmap_.settings().weights.length * (p - (side.forward ? goalPosition_ : startPosition_)).norm();
+    }
+
+    bool RoadmapSearch::excluded(std::int64_t point, SearchOutcome &outcome) const
+    {
+        if (!std::isfinite(spec_.threshold))
+            return false;
+        const double combined = spec_.sweep->combined(point);
+        if (combined <= spec_.threshold)
+            return false;
+        if (std::isfinite(combined))
+            ++outcome.excludedFinite;
+        else
+            ++outcome.excludedInfinite;
+        return true;
+    }
+
+    void RoadmapSearch::relax(Side &side, Side *other, std::uint32_t from, std::uint32_t to, double cost,
+                              std::int32_t via, SearchOutcome &outcome)
+    {
+        if (side.closed[to])
+            return;
+        const double candidate = side.g[from] + cost;
+        if (!(candidate < side.g[to]))
+            return;
+        if (side.g[to] == kInf)
+            ++outcome.nodesTouched;
+        side.g[to] = candidate;
+        side.parent[to] = from;
+        side.via[to] = via;
+        side.heap.push(to, candidate + heuristic(side, to));
+        if (other && other->g[to] < kInf && candidate + other->g[to] < best_)
+        {
+            best_ = candidate + other->g[to];
+            meeting_ = to;
+        }
+    }
+
+    void RoadmapSearch::expandForward(Side &side, Side *other, std::uint32_t u, SearchOutcome &outcome)
+    {
+        if (u == Roadmap::kStartSlot)
+        {
+            const std::vector<PortConnection> &connections = roadmap_.startConnections();
+            for (std::size_t i = 0; i < connections.size(); ++i)
+            {
+                // Unidirectional: tested when the node is extracted (startConnectionHolds).
+                if ((other && !roadmap_.startConnectionFree(static_cast<int>(i))) ||
+                    excluded(roadmap_.pointOf(connections[i].node), outcome))
+                    continue;
+                const std::uint32_t s = roadmap_.slot(connections[i].node);
+                grow(side);
+                if (other)
+                    grow(*other);
+                relax(side, other, u, s, connections[i].cost, portVia(static_cast<int>(i)), outcome);
+            }
+            if (roadmap_.directConnection())
+                relax(side, other, u, Roadmap::kGoalSlot, roadmap_.directConnection()->cost, kDirect, outcome);
+            return;
+        }
+        if (u == Roadmap::kGoalSlot)
+            return;
+        const std::uint64_t node = roadmap_.nodeOfSlot(u);
+        const SpatialGrid &grid = roadmap_.grid();
+        const Eigen::Vector3i p = grid.coordinates(roadmap_.pointOf(node));
+        const int direction = roadmap_.directionOf(node);
+        const std::vector<StencilEdge> &edges = roadmap_.stencil().edges(direction);
+        for (std::size_t k = 0; k < edges.size(); ++k)
+        {
+            const Eigen::Vector3i q = p + edges[k].offset;
+            if (!grid.contains(q))
+                continue;
+            const std::int64_t qi = grid.index(q);
+            if (excluded(qi, outcome))
+                continue;
+            const std::uint64_t target = roadmap_.nodeId(qi, edges[k].dirOut);
+            std::uint32_t v = roadmap_.findSlot(target);
+            const int ki = static_cast<int>(k);
+            if (v != Roadmap::kNoSlot &&
+                (side.closed[v] || side.g[u] + roadmap_.edgeLowerBound(direction, ki) >= side.g[v]))
+                continue;
+            const double cost = roadmap_.edgeCost(u, ki);
+            if (cost == kInf)
+                continue;
+            if (v == Roadmap::kNoSlot)
+            {
+                v = roadmap_.slot(target);
+                grow(side);
+                if (other)
+                    grow(*other);
+            }
+            relax(side, other, u, v, cost, ki, outcome);
+        }
+        const int j = roadmap_.goalConnectionIndex(node);
+        if (j >= 0 && roadmap_.goalConnectionFree(j))
+            relax(side, other, u, Roadmap::kGoalSlot, roadmap_.goalConnections()[static_cast<std::size_t>(j)].cost,
+                  portVia(j), outcome);
+    }
+
+    void RoadmapSearch::expandBackward(Side &side, Side *other, std::uint32_t u, SearchOutcome &outcome)
+    {
+        if (u == Roadmap::kGoalSlot)
+        {
+            const std::vector<PortConnection> &connections = roadmap_.goalConnections();
+            for (std::size_t j = 0; j < connections.size(); ++j)
+            {
+                if (!roadmap_.goalConnectionFree(static_cast<int>(j)) ||
+                    excluded(roadmap_.pointOf(connections[j].node), outcome))
+                    continue;
+                const std::uint32_t s = roadmap_.slot(connections[j].node);
+                grow(side);
+                grow(*other);
+                relax(side, other, u, s, connections[j].cost, portVia(static_cast<int>(j)), outcome);
+            }
+            if (roadmap_.directConnection())
+                relax(side, other, u, Roadmap::kStartSlot, roadmap_.directConnection()->cost, kDirect, outcome);
+            return;
+        }
+        if (u == Roadmap::kStartSlot)
+            return;
+        const std::uint64_t node = roadmap_.nodeOfSlot(u);
+        const SpatialGrid &grid = roadmap_.grid();
+        const Eigen::Vector3i q = grid.coordinates(roadmap_.pointOf(node));
+        const Stencil &stencil = roadmap_.stencil();
+        for (const Stencil::EdgeRef &ref : stencil.incoming(roadmap_.directionOf(node)))
+        {
+            const StencilEdge &edge = stencil.edge(ref);
+            const Eigen::Vector3i p = q - edge.offset;
+            if (!grid.contains(p))
+                continue;
+            const std::int64_t pi = grid.index(p);
+            if (excluded(pi, outcome))
+                continue;
+            const std::uint64_t source = roadmap_.nodeId(pi, ref.dirIn);
+            std::uint32_t v = roadmap_.findSlot(source);
+            if (v != Roadmap::kNoSlot &&
+                (side.closed[v] || side.g[u] + roadmap_.edgeLowerBound(ref.dirIn, ref.index) >= side.g[v]))
+                continue;
+            if (v == Roadmap::kNoSlot)
+            {
+                v = roadmap_.slot(source);
+                grow(side);
+                grow(*other);
+            }
+            const double cost = roadmap_.edgeCost(v, ref.index);
+            if (cost == kInf)
+                continue;
+            relax(side, other, u, v, cost, ref.index, outcome);
+        }
+        const int i = roadmap_.startConnectionIndex(node);
+        if (i >= 0 && roadmap_.startConnectionFree(i))
+            relax(side, other, u, Roadmap::kStartSlot, roadmap_.startConnections()[static_cast<std::size_t>(i)].cost,
+                  portVia(i), outcome);
+    }
+
+    bool RoadmapSearch::startConnectionHolds(Side &side, std::uint32_t u)
+    {
+        if (u < 2 || side.parent[u] != Roadmap::kStartSlot || side.via[u] > -2)
+            return true;
+        if (roadmap_.startConnectionFree(portIndex(side.via[u])))
+            return true;
+        // The node's cost came from a colliding port connection: forget it, so that it can still be
+        // reached through the roadmap.
+        side.g[u] = kInf;
+        side.via[u] = kNoVia;
+        return false;
+    }
+
+    std::vector<RouteStep> RoadmapSearch::forwardSteps(const Side &side, std::uint32_t to) const
+    {
+        std::vector<RouteStep> steps;
+        for (std::uint32_t v = to; v != Roadmap::kStartSlot; v = side.parent[v])
+        {
+            const std::int32_t via = side.via[v];
+            const std::uint32_t p = side.parent[v];
+            RouteStep step;
+            if (via == kDirect)
+                step.kind = RouteStep::Kind::Direct;
+            else if (via <= -2)
+            {
+                step.kind = v == Roadmap::kGoalSlot ? RouteStep::Kind::GoalPort : RouteStep::Kind::StartPort;
+                step.index = portIndex(via);
+            }
+            else
+            {
+                step.kind = RouteStep::Kind::Edge;
+                step.index = via;
+                step.node = roadmap_.nodeOfSlot(p);
+            }
+            steps.push_back(step);
+        }
+        std::reverse(steps.begin(), steps.end());
+        return steps;
+    }
+
+    std::vector<RouteStep> RoadmapSearch::backwardSteps(const Side &side, std::uint32_t from) const
+    {
+        std::vector<RouteStep> steps;
+        for (std::uint32_t v = from; v != Roadmap::kGoalSlot; v = side.parent[v])
+        {
+            const std::int32_t via = side.via[v];
+            const std::uint32_t s = side.parent[v];
+            RouteStep step;
+            if (via == kDirect)
+                step.kind = RouteStep::Kind::Direct;
+            else if (via <= -2)
+            {
+                step.kind = s == Roadmap::kGoalSlot ? RouteStep::Kind::GoalPort : RouteStep::Kind::StartPort;
+                step.index = portIndex(via);
+            }
+            else
+            {
+                step.kind = RouteStep::Kind::Edge;
+                step.index = via;
+                step.node = roadmap_.nodeOfSlot(v);
+            }
+            steps.push_back(step);
+        }
+        return steps;
+    }
+
+    std::size_t RoadmapSearch::memoryBytes(const Side &side) const
+    {
+        return side.g.capacity() * (sizeof(double) + sizeof(std::uint32_t) + sizeof(std::int32_t) + 1) +
+               side.heap.memoryBytes();
+    }
+
+    SearchOutcome RoadmapSearch::run(const SearchControl &control)
+    {
+        SearchOutcome outcome;
+        best_ = kInf;
+        meeting_ = 0;
+        const bool bidirectional = isBidirectional(spec_.strategy);
+        const int kind = heuristicKind(spec_.strategy);
+        if (bidirectional)
+            roadmap_.validateConnections();  // meeting costs must never rest on an untested connection
+        Side forward;
+        Side backward;
+        prepare(forward, true, kind, Roadmap::kStartSlot);
+        if (bidirectional)
+            prepare(backward, false, kind, Roadmap::kGoalSlot);
+        bool expandForwardNext = true;
+        std::uint64_t iteration = 0;
+
+        const auto finishHeapSize = [&]() {
+            outcome.heapSize = forward.heap.size() + (bidirectional ? backward.heap.size() : 0);
+        };
+        while (true)
+        {
+            if ((++iteration & 15u) == 0)
+            {
+                if (control.cancel && control.cancel->load(std::memory_order_relaxed))
+                {
+                    outcome.status = SearchOutcome::Status::Cancelled;
+                    break;
+                }
+                if (std::chrono::steady_clock::now() > control.deadline)
+                {
+                    outcome.status = SearchOutcome::Status::TimeLimit;
+                    break;
+                }
+                if ((iteration & 1023u) == 0)
+                {
+                    const std::size_t bytes =
+                        roadmap_.memoryBytes() + memoryBytes(forward) + (bidirectional ? memoryBytes(backward) : 0);
+                    if (bytes > control.memoryLimit)
+                    {
+                        outcome.status = SearchOutcome::Status::MemoryLimit;
+                        break;
+                    }
+                    if (control.progress && (iteration & 4095u) == 0)
+                    {
+                        RouterProgress progress;
+                        progress.phase = "search";
+                        progress.heapExtractions = outcome.extractions;
+                        progress.exclusionFactor = control.exclusionFactor;
+                        progress.elapsed =
+                            std::chrono::duration<double>(std::chrono::steady_clock::now() - control.started).count();
+                        control.progress(progress);
+                    }
+                }
+            }
+            if (!bidirectional)
+            {
+                if (forward.heap.empty())
+                {
+                    outcome.status = SearchOutcome::Status::Exhausted;
+                    break;
+                }
+                const std::uint32_t u = forward.heap.pop();
+                ++outcome.extractions;
+                if (!startConnectionHolds(forward, u))
+                    continue;
+                forward.closed[u] = 1;
+                if (u == Roadmap::kGoalSlot)
+                {
+                    outcome.status = SearchOutcome::Status::Found;
+                    outcome.cost = forward.g[u];
+                    outcome.steps = forwardSteps(forward, u);
+                    break;
+                }
+                expandForward(forward, nullptr, u, outcome);
+                continue;
+            }
+            const bool forwardEmpty = forward.heap.empty();
+            const bool backwardEmpty = backward.heap.empty();
+            bool stop = forwardEmpty || backwardEmpty;
+            if (!stop && best_ < kInf)
+            {
+                if (spec_.strategy == SearchStrategy::BiDijkstra)
+                    stop = forward.heap.topKey() + backward.heap.topKey() >= best_;
+                else
+                    stop = forward.heap.topKey() >= best_ || backward.heap.topKey() >= best_;
+            }
+            if (stop)
+            {
+                if (best_ < kInf)
+                {
+                    outcome.status = SearchOutcome::Status::Found;
+                    outcome.cost = best_;
+                    outcome.steps = forwardSteps(forward, meeting_);
+                    const std::vector<RouteStep> rest = backwardSteps(backward, meeting_);
+                    outcome.steps.insert(outcome.steps.end(), rest.begin(), rest.end());
+                }
+                else
+                    outcome.status = SearchOutcome::Status::Exhausted;
+                break;
+            }
+            Side &side = expandForwardNext ? forward : backward;
+            Side &opposite = expandForwardNext ? backward : forward;
+            expandForwardNext = !expandForwardNext;
+            const std::uint32_t u = side.heap.pop();
+            side.closed[u] = 1;
+            ++outcome.extractions;
+            if (side.forward)
+                expandForward(side, &opposite, u, outcome);
+            else
+                expandBackward(side, &opposite, u, outcome);
+        }
+        finishHeapSize();
+        return outcome;
+    }
+}  // namespace flexroute

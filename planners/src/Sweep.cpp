@@ -1,0 +1,267 @@
+#include "flexroute/planners/Sweep.h"
+
+#include <cmath>
+#include <exception>
+#include <limits>
+#include <thread>
+
+#include "flexroute/planners/IndexedHeap.h"
+#include "flexroute/statespace/Errors.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        constexpr double kInf = std::numeric_limits<double>::infinity();
+
+        bool positiveHalf(const Eigen::Vector3i &v)
+        {
+            return v.z() > 0 || (v.z() == 0 && (v.y() > 0 || (v.y() == 0 && v.x() > 0)));
+        }
+
+        bool stopRequested(std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel,
+                           SweepResult::Status &status)
+        {
+            if (cancel && cancel->load(std::memory_order_relaxed))
+            {
+                status = SweepResult::Status::Cancelled;
+                return true;
+            }
+            if (std::chrono::steady_clock::now() > deadline)
+            {
+                status = SweepResult::Status::TimeLimit;
+                return true;
+            }
+            return false;
+        }
+    }  // namespace
+
+    Sweep::Sweep(const SpatialGrid &grid, const RoutingEnvironment &environment, const RoutingWeights &weights,
+                 double area, double clearanceStep)
+      : grid_(grid), environment_(environment), weights_(weights), area_(area), clearanceStep_(clearanceStep)
+    {
+        if (grid.pointCount() >= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
+            throw InvalidArgument("the R3 sweep supports at most 2^32 - 1 grid points, got " +
+                                  std::to_string(grid.pointCount()));
+        std::vector<Eigen::Vector3i> negative;
+        for (int z = -1; z <= 1; ++z)
+            for (int y = -1; y <= 1; ++y)
+                for (int x = -1; x <= 1; ++x)
+                {
+                    const Eigen::Vector3i v(x, y, z);
+                    if (v == Eigen::Vector3i::Zero())
+                        continue;
+                    if (positiveHalf(v))
+                        neighbours_.push_back(v);
+                }
+        for (int i = 0; i < 13; ++i)
+            neighbours_.push_back(-neighbours_[i]);
+        opposite_.resize(26);
+        for (int i = 0; i < 26; ++i)
+            opposite_[i] = i < 13 ? i + 13 : i - 13;
+        checkedMask_ = std::vector<std::atomic<std::uint32_t>>(static_cast<std::size_t>(grid.pointCount()));
+        freeMask_ = std::vector<std::atomic<std::uint32_t>>(static_cast<std::size_t>(grid.pointCount()));
+        if (environment.distance)
+        {
+            pointDistance_ = std::vector<std::atomic<float>>(static_cast<std::size_t>(grid.pointCount()));
+            for (auto &d : pointDistance_)
+                d.store(std::numeric_limits<float>::quiet_NaN(), std::memory_order_relaxed);
+        }
+    }
+
+    std::size_t Sweep::memoryEstimate(const SpatialGrid &grid)
+    {
+        // two cost fields, two heaps (entries and positions), two shared bit masks
+        return static_cast<std::size_t>(grid.pointCount()) * (2 * sizeof(double) + 2 * (16 + 4) + 3 * 4);
+    }
+
+    double Sweep::edgeCost(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
+    {
+        const double length = (b - a).norm();
+        double cost = weights_.length * length;
+        if (weights_.clearance > 0.0 && length > 0.0)
+        {
+            const int intervals = 2 * std::max(1, static_cast<int>(std::ceil(length / (2.0 * clearanceStep_))));
+            const double step = length / intervals;
+            const Eigen::Vector3d direction = (b - a) / length;
+            double sum = environment_.clearanceCost(a) + environment_.clearanceCost(b);
+            for (int i = 1; i < intervals; ++i)
+                sum += (i % 2 == 1 ? 4.0 : 2.0) * environment_.clearanceCost(a + (i * step) * direction);
+            cost += weights_.clearance * area_ * sum * step / 3.0;
+        }
+        return cost;
+    }
+
+    double Sweep::pointDistance(std::int64_t point, const Eigen::Vector3i &c) const
+    {
+        float d = pointDistance_[point].load(std::memory_order_relaxed);
+        if (std::isnan(d))
+        {
+            // Rounded down to float so that it stays a lower bound.
+            const double exact = environment_.distance(grid_.position(c));
+            d = static_cast<float>(exact);
+            if (static_cast<double>(d) > exact)
+                d = std::nextafter(d, -std::numeric_limits<float>::infinity());
+            pointDistance_[point].store(d, std::memory_order_relaxed);
+        }
+        return d;
+    }
+
+    bool Sweep::gridEdgeFree(std::int64_t point, const Eigen::Vector3i &c, int neighbour, std::uint64_t &checked) const
+    {
+        // The edge is stored at its endpoint from which it points into the positive half.
+        std::int64_t owner = point;
+        int bit = neighbour;
+        if (neighbour >= 13)
+        {
+            owner = grid_.index(c + neighbours_[neighbour]);
+            bit = neighbour - 13;
+        }
+        const std::uint32_t mask = 1u << bit;
+        if (checkedMask_[owner].load(std::memory_order_acquire) & mask)
+            return (freeMask_[owner].load(std::memory_order_acquire) & mask) != 0;
+        const Eigen::Vector3d a = grid_.position(c);
+        const Eigen::Vector3i cb = c + neighbours_[neighbour];
+        const Eigen::Vector3d b = grid_.position(cb);
+        const double length = (b - a).norm();
+        bool free = false;
+        bool decided = false;
+        if (!pointDistance_.empty())
+        {
+            const double da = pointDistance(point, c);
+            const double db = pointDistance(grid_.index(cb), cb);
+            if (std::min(da, db) < environment_.blockedDistance)
+                decided = true;
+            else if ((da + db - length) / 2.0 >= environment_.freeDistance)
+                decided = free = true;
+        }
+        if (!decided)
+        {
+            free = environment_.isSegmentFree(ConstructionSegment::line(a, (b - a) / length, length));
+            ++checked;
+        }
+        if (free)
+            freeMask_[owner].fetch_or(mask, std::memory_order_release);
+        checkedMask_[owner].fetch_or(mask, std::memory_order_release);
+        return free;
+    }
+
+    SweepResult::Status Sweep::field(const Eigen::Vector3d &source, std::vector<double> &cost,
+                                     std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel,
+                                     std::uint64_t &checked) const
+    {
+        cost.assign(static_cast<std::size_t>(grid_.pointCount()), kInf);
+        IndexedHeap heap;
+        if (const std::optional<Eigen::Vector3i> on = grid_.gridPointAt(source))
+        {
+            const std::int64_t i = grid_.index(*on);
+            cost[i] = 0.0;
+            heap.push(static_cast<std::uint32_t>(i), 0.0);
+        }
+        else
+        {
+            // Corners of the cell that holds the source.
+            const Eigen::Vector3d local = (source - grid_.bounds().min) / grid_.spacing();
+            for (int corner = 0; corner < 8; ++corner)
+            {
+                Eigen::Vector3i c;
+                for (int axis = 0; axis < 3; ++axis)
+                {
+                    const int low = static_cast<int>(std::floor(local[axis]));
+                    c[axis] = std::clamp(low + ((corner >> axis) & 1), 0, grid_.counts()[axis] - 1);
+                }
+                const std::int64_t i = grid_.index(c);
+                const Eigen::Vector3d p = grid_.position(c);
+                const double length = (p - source).norm();
+                if (!(length > 0.0))
+                    continue;
+                ++checked;
+                if (!environment_.isSegmentFree(ConstructionSegment::line(source, (p - source) / length, length)))
+                    continue;
+                const double c0 = edgeCost(source, p);
+                if (c0 < cost[i])
+                {
+                    cost[i] = c0;
+                    heap.push(static_cast<std::uint32_t>(i), c0);
+                }
+            }
+        }
+        SweepResult::Status status = SweepResult::Status::Complete;
+        std::uint64_t pops = 0;
+        while (!heap.empty())
+        {
+            if ((++pops & 1023u) == 0 && stopRequested(deadline, cancel, status))
+                return status;
+            const std::int64_t u = heap.pop();
+            const Eigen::Vector3i c = grid_.coordinates(u);
+            for (int n = 0; n < 26; ++n)
+            {
+                const Eigen::Vector3i cn = c + neighbours_[n];
+                if (!grid_.contains(cn))
+                    continue;
+                const std::int64_t v = grid_.index(cn);
+                const double step = grid_.spacing() * neighbours_[n].cast<double>().norm();
+                if (cost[u] + weights_.length * step >= cost[v])
+                    continue;  // cannot improve, whatever the clearance term
+                if (!gridEdgeFree(u, c, n, checked))
+                    continue;
+                const double candidate = cost[u] + edgeCost(grid_.position(c), grid_.position(cn));
+                if (candidate < cost[v])
+                {
+                    cost[v] = candidate;
+                    heap.push(static_cast<std::uint32_t>(v), candidate);
+                }
+            }
+        }
+        return status;
+    }
+
+    SweepResult Sweep::run(const Eigen::Vector3d &start, const Eigen::Vector3d &goal,
+                           std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel) const
+    {
+        SweepResult result;
+        SweepResult::Status goalStatus = SweepResult::Status::Complete;
+        std::uint64_t goalChecked = 0;
+        std::exception_ptr goalError;
+        std::thread goalThread([&]() {
+            try
+            {
+                goalStatus = field(goal, result.fromGoal, deadline, cancel, goalChecked);
+            }
+            catch (...)
+            {
+                goalError = std::current_exception();
+            }
+        });
+        std::uint64_t startChecked = 0;
+        SweepResult::Status startStatus = SweepResult::Status::Complete;
+        std::exception_ptr startError;
+        try
+        {
+            startStatus = field(start, result.fromStart, deadline, cancel, startChecked);
+        }
+        catch (...)
+        {
+            startError = std::current_exception();
+        }
+        goalThread.join();
+        if (startError)
+            std::rethrow_exception(startError);
+        if (goalError)
+            std::rethrow_exception(goalError);
+        result.edgesChecked = startChecked + goalChecked;
+        result.status = startStatus != SweepResult::Status::Complete ? startStatus : goalStatus;
+        result.optimum = kInf;
+        result.largestFinite = 0.0;
+        for (std::size_t i = 0; i < result.fromStart.size(); ++i)
+        {
+            const double combined = result.fromStart[i] + result.fromGoal[i];
+            if (std::isfinite(combined))
+            {
+                result.optimum = std::min(result.optimum, combined);
+                result.largestFinite = std::max(result.largestFinite, combined);
+            }
+        }
+        return result;
+    }
+}  // namespace flexroute

@@ -1,0 +1,185 @@
+#include <gtest/gtest.h>
+
+#include <ompl/base/PlannerData.h>
+#include <ompl/base/ScopedState.h>
+#include <ompl/geometric/SimpleSetup.h>
+
+#include "SyntheticScenes.h"
+#include "flexroute/planners/GridRouter.h"
+#include "flexroute/planners/WorldEnvironment.h"
+#include "flexroute/scenarios/ScenarioReader.h"
+#include "flexroute/scenarios/World.h"
+#include "flexroute/scenarios/WorldValidityChecker.h"
+#include "flexroute/statespace/Errors.h"
+#include "flexroute/statespace/RouteStateSpace.h"
+
+using namespace flexroute;
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+
+namespace
+{
+    RouterSettings wallSettings()
+    {
+        RouterSettings s;
+        s.gridSpacing = 10.0;
+        s.directionResolution = 1;
+        s.tubeRadius = 3.0;
+        s.rules = ManufacturingRules(20.0, 4.0);
+        return s;
+    }
+
+    std::shared_ptr<RouteStateSpace> spaceFor(const Bounds &bounds, const ManufacturingRules &rules)
+    {
+        auto space = std::make_shared<RouteStateSpace>(rules);
+        space->setBounds(bounds.min, bounds.max);
+        return space;
+    }
+
+    void setPorts(og::SimpleSetup &ss, const Pose &start, const Pose &goal)
+    {
+        ob::ScopedState<> s(ss.getStateSpace());
+        ob::ScopedState<> g(ss.getStateSpace());
+        PoseStateSpace::setPose(s.get(), start);
+        PoseStateSpace::setPose(g.get(), goal);
+        ss.setStartAndGoalStates(s, g);
+    }
+
+    /** Steering between consecutive path states reproduces the router's route exactly. */
+    void expectPathReproducesRoute(const og::PathGeometric &path, const RouteStateSpace &space, const Route &route)
+    {
+        ASSERT_GE(path.getStateCount(), 2u);
+        Route rebuilt;
+        for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        {
+            const SteeredPath steered = space.steer(path.getState(i), path.getState(i + 1));
+            ASSERT_TRUE(steered.connected()) << "joint " << i;
+            rebuilt.append(steered.toRoute());
+        }
+        EXPECT_NEAR(rebuilt.length(), route.length(), 1e-9 * route.length());
+        EXPECT_EQ(rebuilt.bendCount(), route.bendCount());
+        for (int k = 0; k <= 50; ++k)
+        {
+            const double s = route.length() * k / 50.0;
+            EXPECT_LT((rebuilt.evaluate(s).position - route.evaluate(s).position).norm(), 1e-9) << "s = " << s;
+        }
+    }
+}  // namespace
+
+TEST(GridRouter, SolvesInSimpleSetupThroughRepeatedSolveAndClear)
+{
+    const test::Scene scene = test::wallScene();
+    const RouterSettings settings = wallSettings();
+    auto space = spaceFor(scene.bounds, settings.rules);
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State *) { return true; });
+    setPorts(ss, Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({150, 40, 40}, {1, 0, 0}));
+    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings);
+    ss.setPlanner(planner);
+    double firstLength = 0.0;
+    for (int cycle = 0; cycle < 3; ++cycle)
+    {
+        ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION) << "cycle " << cycle;
+        const og::PathGeometric &path = ss.getSolutionPath();
+        const Route &route = planner->lastResult().route;
+        expectPathReproducesRoute(path, *space, route);
+        EXPECT_LT((PoseStateSpace::getPose(path.getState(0)).position - Eigen::Vector3d(10, 40, 40)).norm(), 1e-9);
+        EXPECT_LT((PoseStateSpace::getPose(path.getState(path.getStateCount() - 1)).position -
+                   Eigen::Vector3d(150, 40, 40))
+                      .norm(),
+                  1e-9);
+        for (const ConstructionSegment &segment : route.segments())
+            EXPECT_TRUE(scene.segmentFree(segment));
+        if (cycle == 0)
+            firstLength = route.length();
+        EXPECT_EQ(route.length(), firstLength);
+
+        ob::PlannerData data(ss.getSpaceInformation());
+        planner->getPlannerData(data);
+        EXPECT_GT(data.numVertices(), path.getStateCount());
+        EXPECT_EQ(data.numStartVertices(), 1u);
+        EXPECT_EQ(data.numGoalVertices(), 1u);
+        EXPECT_EQ(data.properties.count("expansions INTEGER"), 1u);
+        EXPECT_NEAR(std::stod(planner->getPlannerProgressProperties().at("best cost REAL")()), planner->lastResult().cost,
+                    1e-5);  // std::to_string keeps six decimals
+        ss.clear();
+        EXPECT_EQ(planner->lastResult().route.segmentCount(), 0u);
+    }
+}
+
+TEST(GridRouter, ParametersAreDeclared)
+{
+    const test::Scene scene = test::freeScene();
+    const RouterSettings settings = wallSettings();
+    auto space = spaceFor(scene.bounds, settings.rules);
+    auto si = std::make_shared<ob::SpaceInformation>(space);
+    GridRouter planner(si, scene.environment(), settings);
+    for (const char *name : {"grid_spacing", "direction_resolution", "strategy", "sweep", "weight_length",
+                             "weight_clearance", "weight_segments", "exclusion_start", "exclusion_step"})
+        EXPECT_TRUE(planner.params().hasParam(name)) << name;
+    EXPECT_TRUE(planner.params().setParam("grid_spacing", "20"));
+    EXPECT_EQ(planner.getGridSpacing(), 20.0);
+    EXPECT_TRUE(planner.params().setParam("strategy", "1"));
+    EXPECT_EQ(planner.settings().strategy, SearchStrategy::BiDijkstra);
+    EXPECT_THROW(planner.setStrategy(7), InvalidArgument);
+
+    auto plain = std::make_shared<ob::SpaceInformation>(std::make_shared<PoseStateSpace>());
+    EXPECT_THROW(GridRouter(plain, scene.environment(), settings), InvalidArgument);
+}
+
+TEST(GridRouter, FallsBackOnTheStateValidityChecker)
+{
+    const test::Scene scene = test::wallScene();
+    const RouterSettings settings = wallSettings();
+    auto space = spaceFor(scene.bounds, settings.rules);
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker(
+        [&scene](const ob::State *s) { return scene.distance(PoseStateSpace::getPose(s).position) >= 3.0; });
+    setPorts(ss, Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({150, 40, 40}, {1, 0, 0}));
+    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), settings);
+    ss.setPlanner(planner);
+    ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const Route &route = planner->lastResult().route;
+    for (const CurveSample &sample : route.sample(1.0))
+        EXPECT_GE(scene.distance(sample.position), 3.0 - 0.1);
+    EXPECT_GE(route.bendCount(), 2);  // through the off-centre hole
+}
+
+TEST(GridRouter, SealedGoalIsReportedUnsolved)
+{
+    const test::Scene scene = test::sealedScene();
+    const RouterSettings settings = wallSettings();
+    auto space = spaceFor(scene.bounds, settings.rules);
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker([](const ob::State *) { return true; });
+    setPorts(ss, Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({95, 40, 40}, {1, 0, 0}));
+    ss.setPlanner(std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings));
+    const ob::PlannerStatus status = ss.solve(10.0);
+    EXPECT_FALSE(ss.haveExactSolutionPath());
+    EXPECT_EQ(status, ob::PlannerStatus::ABORT);
+}
+
+TEST(GridRouter, ThreeToriInSimpleSetup)
+{
+    const Scenario scenario = readScenario(std::string(FLEXROUTE_SOURCE_DIR) + "/scenarios/three-tori.yaml");
+    const std::shared_ptr<const World> world = World::build(scenario);
+    auto space = spaceFor(world->bounds(), scenario.component.rules());
+    og::SimpleSetup ss(space);
+    ss.setStateValidityChecker(
+        std::make_shared<WorldValidityChecker>(ss.getSpaceInformation(), world, scenario.component.radius));
+    setPorts(ss, scenario.start, scenario.goal);
+    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(),
+                                                makeWorldEnvironment(world, scenario.component),
+                                                RouterSettings::fromScenario(scenario));
+    ss.setPlanner(planner);
+    for (int cycle = 0; cycle < 2; ++cycle)
+    {
+        ASSERT_EQ(ss.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
+        const Route &route = planner->lastResult().route;
+        expectPathReproducesRoute(ss.getSolutionPath(), *space, route);
+        EXPECT_TRUE(world->isRouteFree(route, 5.0, 5.0, 5.0));
+        EXPECT_GT(route.length(), 430.0);
+        EXPECT_LT(route.length(), 470.0);
+        ss.clear();
+    }
+}
