@@ -1,8 +1,10 @@
 # The command line and generators.
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/flexroute/main.cpp)
-  file(GLOB FLEXROUTE_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/flexroute/*.cpp)
+  set(FLEXROUTE_CLI_SOURCES main.cpp Options.cpp OutputDirectory.cpp Progress.cpp RouteCommand.cpp RouteJson.cpp
+      ValidateCommand.cpp)
+  list(TRANSFORM FLEXROUTE_CLI_SOURCES PREPEND ${CMAKE_CURRENT_SOURCE_DIR}/flexroute/)
   add_executable(flexroute ${FLEXROUTE_CLI_SOURCES})
-  target_link_libraries(flexroute PRIVATE flexroute::scenarios nlohmann_json::nlohmann_json Boost::program_options)
+  target_link_libraries(flexroute PRIVATE flexroute::planners nlohmann_json::nlohmann_json Boost::program_options)
   flexroute_compile_options(flexroute)
 endif()
 

@@ -1,0 +1,175 @@
+// flexroute route SCENARIO -o DIR: nominal routing (and, with the loop, refinement), writing DIR/route.json.
+#include <atomic>
+#include <csignal>
+#include <cstdio>
+#include <optional>
+
+#include <nlohmann/json.hpp>
+
+#include "Commands.h"
+#include "Options.h"
+#include "OutputDirectory.h"
+#include "Progress.h"
+#include "RouteJson.h"
+#include "flexroute/planners/NominalRouter.h"
+#include "flexroute/planners/WorldEnvironment.h"
+#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/scenarios/ScenarioReader.h"
+#include "flexroute/scenarios/World.h"
+
+namespace flexroute::cli
+{
+    namespace po = boost::program_options;
+
+    namespace
+    {
+        std::atomic<bool> interrupted{false};
+
+        extern "C" void onInterrupt(int)
+        {
+            interrupted.store(true);
+        }
+
+        po::options_description routeOptions()
+        {
+            po::options_description options("options");
+            options.add_options()                                                                  //
+                ("scenario", po::value<std::string>()->required(), "scenario file (YAML or JSON)")  //
+                ("output,o", po::value<std::string>()->required(), "output directory DIR")        //
+                ("nominal-only", po::bool_switch(), "skip refinement even if the scenario asks for it")  //
+                ("grid-spacing", po::value<double>(), "override routing.grid_spacing [mm]")      //
+                ("direction-resolution", po::value<int>(), "override routing.direction_resolution (N_D)")  //
+                ("strategy", po::value<std::string>(),
+                 "override routing.strategy: dijkstra | bidijkstra | astar-euclid | astar-sweep | bi-astar")  //
+                ("sweep", po::value<bool>(), "override routing.sweep (true/false)")             //
+                ("weight-length", po::value<double>(), "override routing.weights.length (w_L)")  //
+                ("weight-clearance", po::value<double>(), "override routing.weights.clearance (w_phi)")  //
+                ("weight-segments", po::value<double>(), "override routing.weights.segments (w_N)")  //
+                ("time-limit", po::value<double>(), "override routing.time_limit [s]")          //
+                ("quiet,q", po::bool_switch(), "no progress on stderr");
+            return options;
+        }
+
+        /** Applies the command-line overrides; they take precedence over the file. */
+        void applyOverrides(const po::variables_map &variables, Scenario &scenario)
+        {
+            RoutingSettings &routing = scenario.routing;
+            const std::string source = "command line";
+            if (variables.count("grid-spacing"))
+                routing.gridSpacing = variables["grid-spacing"].as<double>();
+            if (variables.count("direction-resolution"))
+                routing.directionResolution = variables["direction-resolution"].as<int>();
+            if (variables.count("strategy"))
+            {
+                const std::string name = variables["strategy"].as<std::string>();
+                const auto strategy = parseSearchStrategy(name);
+                if (!strategy)
+                    throw ScenarioError(source, "--strategy", "unknown strategy '" + name + "'");
+                routing.strategy = *strategy;
+            }
+            if (variables.count("sweep"))
+                routing.sweep = variables["sweep"].as<bool>();
+            if (variables.count("weight-length"))
+                routing.weights.length = variables["weight-length"].as<double>();
+            if (variables.count("weight-clearance"))
+                routing.weights.clearance = variables["weight-clearance"].as<double>();
+            if (variables.count("weight-segments"))
+                routing.weights.segments = variables["weight-segments"].as<double>();
+            if (variables.count("time-limit"))
+                routing.timeLimit = variables["time-limit"].as<double>();
+        }
+
+        nlohmann::json statsJson(const Scenario &scenario, const RouterStats &stats, double prepareWorld,
+                                 double total)
+        {
+            return {{"strategy", toString(scenario.routing.strategy)},
+                    {"sweep", scenario.routing.sweep},
+                    {"heap_extractions", stats.heapExtractions},
+                    {"heap_size", stats.heapSize},
+                    {"roadmap_nodes", stats.roadmapNodes},
+                    {"edges_checked", stats.edgesChecked},
+                    {"route_nodes", stats.routeNodes},
+                    {"exclusion_factor", stats.exclusionFactor},
+                    {"time",
+                     {{"prepare", prepareWorld + stats.prepareTime},
+                      {"sweep", stats.sweepTime},
+                      {"search", stats.searchTime},
+                      {"refine", 0.0},
+                      {"total", total}}}};
+        }
+
+        std::string summaryLine(const Scenario &scenario, const RouterResult &result)
+        {
+            char line[256];
+            if (result.solved())
+                std::snprintf(line, sizeof line, "%s: solved, length %.3f mm, %d bends, cost %.4f",
+                              scenario.name.c_str(), result.route.length(), result.route.bendCount(), result.cost);
+            else
+                std::snprintf(line, sizeof line, "%s: %s: %s", scenario.name.c_str(), toString(result.status),
+                              result.message.c_str());
+            return line;
+        }
+    }  // namespace
+
+    int runRoute(const std::vector<std::string> &args)
+    {
+        po::positional_options_description positional;
+        positional.add("scenario", 1);
+        int status = 0;
+        const auto variables = parseOptions("route", "SCENARIO -o DIR", routeOptions(), positional, args, status);
+        if (!variables)
+            return status;
+        Progress progress((*variables)["quiet"].as<bool>());
+        std::signal(SIGINT, onInterrupt);
+        std::signal(SIGTERM, onInterrupt);
+
+        Scenario scenario;
+        std::shared_ptr<const World> world;
+        try
+        {
+            const std::string path = (*variables)["scenario"].as<std::string>();
+            progress.stage("reading", path);
+            scenario = readScenario(path);
+            applyOverrides(*variables, scenario);
+            RouterSettings::fromScenario(scenario).validate();
+            world = World::build(scenario, WorldOptions{},
+                                 [&](const std::string &stage, double done) { progress.fraction(stage, done); });
+        }
+        catch (const InvalidArgument &error)
+        {
+            std::fprintf(stderr, "flexroute route: %s\n", error.what());
+            return kInvalidInput;
+        }
+        const double prepareWorld = progress.elapsed();
+        progress.stage("world ready", std::to_string(world->triangleCount()) + " triangles, " +
+                                          std::to_string(world->obstacleCount()) + " obstacles");
+
+        NominalRouter router(makeWorldEnvironment(world, scenario.component), scenario.start, scenario.goal,
+                             RouterSettings::fromScenario(scenario));
+        std::string lastPhase;
+        const RouterResult result = router.solve(&interrupted, [&](const RouterProgress &update) {
+            if (update.phase != lastPhase)
+                progress.stage(update.phase);
+            lastPhase = update.phase;
+        });
+        if (result.status == RouterStatus::Cancelled || interrupted.load())
+        {
+            std::fprintf(stderr, "flexroute route: interrupted; nothing written\n");
+            return 130;
+        }
+
+        nlohmann::json out{{"format", "flexroute-route/1"},
+                           {"scenario", scenario.name},
+                           {"status", result.solved() ? "solved" : "no_route"},
+                           {"message", result.solved() ? "" : std::string(toString(result.status)) + ": " + result.message}};
+        if (result.solved())
+            out["nominal"] = nominalJson(result.route, result.cost, scenario.component, *world);
+        out["stats"] = statsJson(scenario, result.stats, prepareWorld, progress.elapsed());
+
+        OutputDirectory directory((*variables)["output"].as<std::string>());
+        directory.add("route.json", out.dump(2) + "\n");
+        directory.commit();
+        std::printf("%s -> %s/route.json\n", summaryLine(scenario, result).c_str(), directory.path().c_str());
+        return result.solved() ? kSolved : kNoRoute;
+    }
+}  // namespace flexroute::cli

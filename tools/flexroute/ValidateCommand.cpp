@@ -1,0 +1,48 @@
+// flexroute validate SCENARIO: the scenario checks alone (file rules, meshes, ports against the world).
+#include <cstdio>
+
+#include "Commands.h"
+#include "Options.h"
+#include "Progress.h"
+#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/scenarios/ScenarioReader.h"
+#include "flexroute/scenarios/World.h"
+
+namespace flexroute::cli
+{
+    namespace po = boost::program_options;
+
+    int runValidate(const std::vector<std::string> &args)
+    {
+        po::options_description options("options");
+        options.add_options()("scenario", po::value<std::string>()->required(), "scenario file (YAML or JSON)")(
+            "quiet,q", po::bool_switch(), "no progress on stderr");
+        po::positional_options_description positional;
+        positional.add("scenario", 1);
+        int status = 0;
+        const auto variables = parseOptions("validate", "SCENARIO", options, positional, args, status);
+        if (!variables)
+            return status;
+
+        Progress progress((*variables)["quiet"].as<bool>());
+        const std::string path = (*variables)["scenario"].as<std::string>();
+        try
+        {
+            progress.stage("reading", path);
+            const Scenario scenario = readScenario(path);
+            const auto world = World::build(scenario, WorldOptions{},
+                                            [&](const std::string &stage, double done) { progress.fraction(stage, done); });
+            const Bounds &bounds = world->bounds();
+            std::printf("%s: valid scenario '%s': %zu obstacles, %zu triangles, bounds [%g %g %g] .. [%g %g %g]\n",
+                        path.c_str(), scenario.name.c_str(), scenario.obstacles.size(), world->triangleCount(),
+                        bounds.min.x(), bounds.min.y(), bounds.min.z(), bounds.max.x(), bounds.max.y(),
+                        bounds.max.z());
+            return kSolved;
+        }
+        catch (const ScenarioError &error)
+        {
+            std::fprintf(stderr, "flexroute validate: %s\n", error.what());
+            return kInvalidInput;
+        }
+    }
+}  // namespace flexroute::cli
