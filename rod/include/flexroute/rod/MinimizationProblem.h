@@ -1,0 +1,34 @@
+#ifndef FLEXROUTE_ROD_MINIMIZATIONPROBLEM_H
+#define FLEXROUTE_ROD_MINIMIZATIONPROBLEM_H
+
+#include <functional>
+
+#include <Eigen/Core>
+
+#include "flexroute/rod/BoxBounds.h"
+
+namespace flexroute
+{
+    /** \brief An objective f(x); returns +inf (or NaN, treated as +inf) for a failed evaluation. */
+    using ObjectiveFunction = std::function<double(const Eigen::VectorXd &)>;
+
+    /** \brief Inequality constraints g(x) >= 0 (a vector of constraintCount values; non-finite values
+        mark a failed evaluation). They should be smooth: aggregate many minima with KS first. */
+    using ConstraintFunction = std::function<Eigen::VectorXd(const Eigen::VectorXd &)>;
+
+    /** \brief minimise f(x) subject to lower <= x <= upper and, for optimisers that support it, g(x) >= 0. */
+    struct MinimizationProblem
+    {
+        ObjectiveFunction objective;       ///< required
+        BoxBounds bounds;                  ///< the box and the variable scales
+        Eigen::VectorXd start;             ///< starting point (projected into the box)
+        int constraintCount{0};            ///< number of components of g
+        ConstraintFunction constraints;    ///< required when constraintCount > 0
+
+        /** \brief \throws InvalidArgument if the objective is missing, the start does not match the
+            bounds or is not finite, constraintCount < 0, or constraints are announced but missing. */
+        void validate() const;
+    };
+}  // namespace flexroute
+
+#endif

@@ -1,0 +1,321 @@
+#include "flexroute/rod/LocalRefiner.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <limits>
+#include <utility>
+
+#include "flexroute/statespace/Errors.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        constexpr double infinity = std::numeric_limits<double>::infinity();
+        constexpr double kMillimetresPerMetre = 1000.0;
+        // Gravity mismatch of an archived state counts like this many scaled design units per unit of
+        // gravity factor when looking for the nearest warm start.
+        constexpr double kGravityDistanceWeight = 10.0;
+
+        void requireFinite(double value, const char *field, bool positive)
+        {
+            if (!std::isfinite(value) || (positive ? !(value > 0.0) : !(value >= 0.0)))
+                throw InvalidArgument(std::string("LocalRefinerOptions: ") + field + " must be finite and " +
+                                      (positive ? "> 0" : ">= 0") + ", got " + formatNumber(value));
+        }
+
+        /** Node cells ds_i: half the neighbouring chords of the deformed centre-line [mm]. */
+        std::vector<double> nodeCells(const RodResults &results)
+        {
+            const std::size_t count = results.nodes.size();
+            std::vector<double> cells(count, 0.0);
+            for (std::size_t i = 0; i + 1 < count; ++i)
+            {
+                const double chord = (results.nodes[i + 1].position - results.nodes[i].position).norm();
+                cells[i] += 0.5 * chord;
+                cells[i + 1] += 0.5 * chord;
+            }
+            return cells;
+        }
+    }  // namespace
+
+    void RefinementWeights::validate() const
+    {
+        const double values[] = {length, clearance, bendRadius};
+        const char *names[] = {"length", "clearance", "bendRadius"};
+        for (int i = 0; i < 3; ++i)
+            if (!std::isfinite(values[i]) || values[i] < 0.0)
+                throw InvalidArgument(std::string("RefinementWeights: ") + names[i] + " must be finite and >= 0, got " +
+                                      formatNumber(values[i]));
+    }
+
+    void LocalRefinerOptions::validate() const
+    {
+        requireFinite(minBendRadius, "minBendRadius", false);
+        requireFinite(lengthScaleLower, "lengthScaleLower", true);
+        requireFinite(lengthScaleUpper, "lengthScaleUpper", true);
+        requireFinite(lengthScaleStep, "lengthScaleStep", true);
+        requireFinite(twistLimit, "twistLimit", false);
+        requireFinite(twistStep, "twistStep", true);
+        requireFinite(ksSharpness, "ksSharpness", true);
+        requireFinite(clearanceCap, "clearanceCap", true);
+        if (lengthScaleLower < 0.5 || lengthScaleUpper > 2.0 || lengthScaleLower > lengthScaleUpper)
+            throw InvalidArgument("LocalRefinerOptions: the length scale box [" + formatNumber(lengthScaleLower) + ", " +
+                                  formatNumber(lengthScaleUpper) + "] must be ordered and inside [0.5, 2]");
+        if (gravityStages < 1)
+            throw InvalidArgument("LocalRefinerOptions: gravityStages must be >= 1, got " +
+                                  std::to_string(gravityStages));
+        if (archiveSize < 1)
+            throw InvalidArgument("LocalRefinerOptions: archiveSize must be >= 1, got " + std::to_string(archiveSize));
+        solver.validate();
+    }
+
+    LocalRefiner::LocalRefiner(CosseratRod &rod, ClearanceCost clearanceCost, LocalRefinerOptions options)
+      : rod_(rod)
+      , clearanceCost_(std::move(clearanceCost))
+      , options_((options.validate(), options))
+      , solver_(options_.solver)
+      , fullGravity_(rod.gravity())
+    {
+        using End = CosseratRod::End;
+        if (!rod.isClamped(End::Start) || !rod.isClamped(End::Goal))
+            throw InvalidArgument(std::string("LocalRefiner: the rod must be clamped at both ports (") +
+                                  (rod.isClamped(End::Start) ? "goal" : "start") + " end is free)");
+        variables_.push_back({"length-scale", options_.lengthScaleLower, options_.lengthScaleUpper,
+                              options_.lengthScaleStep, [](const CosseratRod &r) { return r.lengthScale(); },
+                              [](CosseratRod &r, double v) { r.setLengthScale(v); }});
+        variables_.push_back({"twist-start", -options_.twistLimit, options_.twistLimit, options_.twistStep,
+                              [](const CosseratRod &r) { return r.twist(End::Start); },
+                              [](CosseratRod &r, double v) { r.setTwist(End::Start, v); }});
+        variables_.push_back({"twist-goal", -options_.twistLimit, options_.twistLimit, options_.twistStep,
+                              [](const CosseratRod &r) { return r.twist(End::Goal); },
+                              [](CosseratRod &r, double v) { r.setTwist(End::Goal, v); }});
+    }
+
+    void LocalRefiner::addVariable(Variable variable)
+    {
+        if (!variable.read || !variable.apply)
+            throw InvalidArgument("LocalRefiner::addVariable: variable '" + variable.name + "' lacks read or apply");
+        // BoxBounds checks finiteness, order and scale and names the value.
+        (void)BoxBounds(Eigen::VectorXd::Constant(1, variable.lower), Eigen::VectorXd::Constant(1, variable.upper),
+                        Eigen::VectorXd::Constant(1, variable.scale));
+        variables_.push_back(std::move(variable));
+    }
+
+    BoxBounds LocalRefiner::bounds() const
+    {
+        const int n = static_cast<int>(variables_.size());
+        Eigen::VectorXd lower(n), upper(n), scale(n);
+        for (int i = 0; i < n; ++i)
+        {
+            lower[i] = variables_[i].lower;
+            upper[i] = variables_[i].upper;
+            scale[i] = variables_[i].scale;
+        }
+        return BoxBounds(lower, upper, scale);
+    }
+
+    void LocalRefiner::applyDesign(const Eigen::VectorXd &x)
+    {
+        for (std::size_t i = 0; i < variables_.size(); ++i)
+            variables_[i].apply(rod_, x[static_cast<int>(i)]);
+    }
+
+    ObjectiveParts LocalRefiner::objectiveParts(const RodResults &results) const
+    {
+        ObjectiveParts parts;
+        const std::vector<double> cells = nodeCells(results);
+        for (std::size_t i = 0; i < cells.size(); ++i)
+        {
+            const NodeResult &node = results.nodes[i];
+            parts.length += cells[i];
+            if (clearanceCost_)
+                parts.clearanceIntegral += clearanceCost_(node.position) * cells[i];
+            const double shortfall = std::min(0.0, node.bendRadius - options_.minBendRadius);
+            parts.bendViolation += shortfall * shortfall * cells[i];
+        }
+        return parts;
+    }
+
+    double LocalRefiner::aggregate(const std::vector<double> &values) const
+    {
+        // Kreisselmeier–Steinhauser lower bound of the minimum, shifted for stability:
+        // KS = m − (1/ρ) log Σ exp(−ρ (v_i − m)) with m = min v_i; KS in [m − log(N)/ρ, m].
+        const double m = *std::min_element(values.begin(), values.end());
+        double sum = 0.0;
+        for (double v : values)
+            sum += std::exp(-options_.ksSharpness * (v - m));
+        return m - std::log(sum) / options_.ksSharpness;
+    }
+
+    Eigen::VectorXd LocalRefiner::constraintValues(const RodResults &results) const
+    {
+        const double radius = rod_.radius() * kMillimetresPerMetre;
+        std::vector<double> bend, clearance;
+        for (const NodeResult &node : results.nodes)
+        {
+            bend.push_back(1.0 - options_.minBendRadius * node.curvature);
+            clearance.push_back(std::min(node.clearance / radius, options_.clearanceCap));
+        }
+        return Eigen::Vector2d(aggregate(bend), aggregate(clearance));
+    }
+
+    double LocalRefiner::objectiveValue(const Evaluation &evaluation, bool constrained) const
+    {
+        if (!evaluation.converged)
+            return infinity;
+        const ObjectiveParts &p = evaluation.parts;
+        double f = weights_.length * p.length + weights_.clearance * p.clearanceIntegral;
+        if (!constrained)
+            f += weights_.bendRadius * p.bendViolation;
+        return f;
+    }
+
+    const LocalRefiner::ArchivedState *LocalRefiner::nearest(const Eigen::VectorXd &z, double gravityFactor) const
+    {
+        const ArchivedState *best = nullptr;
+        double bestDistance = infinity;
+        for (const ArchivedState &entry : archive_)
+        {
+            const double dg = kGravityDistanceWeight * (entry.gravityFactor - gravityFactor);
+            const double distance = (entry.z - z).squaredNorm() + dg * dg;
+            if (distance < bestDistance)
+            {
+                bestDistance = distance;
+                best = &entry;
+            }
+        }
+        return best;
+    }
+
+    void LocalRefiner::archive(const Eigen::VectorXd &x, double gravityFactor)
+    {
+        ArchivedState entry{bounds().toScaled(x), gravityFactor, rod_.state()};
+        if (archive_.size() < static_cast<std::size_t>(options_.archiveSize))
+            archive_.push_back(std::move(entry));
+        else
+        {
+            archive_[archiveNext_] = std::move(entry);
+            archiveNext_ = (archiveNext_ + 1) % archive_.size();
+        }
+    }
+
+    void LocalRefiner::solveAt(const Eigen::VectorXd &x, double gravityFactor, Evaluation &evaluation)
+    {
+        applyDesign(x);
+        rod_.setGravity(gravityFactor * fullGravity_);
+        const ArchivedState *start = nearest(bounds().toScaled(x), gravityFactor);
+        ++innerSolves_;
+        SolveReport report;
+        if (start)
+        {
+            rod_.setState(start->state);
+            report = solver_.solveWarm(rod_);
+        }
+        else
+            report = solver_.solve(rod_);
+        evaluation.converged = report.converged();
+        if (!evaluation.converged)
+        {
+            ++failedSolves_;
+            evaluation.constraints = Eigen::Vector2d::Constant(-infinity);
+            return;
+        }
+        archive(x, gravityFactor);
+        evaluation.state = rod_.state();
+        evaluation.results = rod_.results();
+        evaluation.parts = objectiveParts(evaluation.results);
+        evaluation.constraints = constraintValues(evaluation.results);
+    }
+
+    const LocalRefiner::Evaluation &LocalRefiner::evaluate(const Eigen::VectorXd &x, double gravityFactor)
+    {
+        if (last_.gravityFactor == gravityFactor && last_.x.size() == x.size() && last_.x == x)
+            return last_;
+        Evaluation evaluation;
+        evaluation.x = x;
+        evaluation.gravityFactor = gravityFactor;
+        solveAt(x, gravityFactor, evaluation);
+        last_ = std::move(evaluation);
+        return last_;
+    }
+
+    RefinedConfiguration LocalRefiner::configuration(const Evaluation &evaluation, const Eigen::VectorXd &x) const
+    {
+        RefinedConfiguration c;
+        c.x = x;
+        c.converged = evaluation.converged;
+        c.f = objectiveValue(evaluation, false);
+        if (!c.converged)
+            return c;
+        c.state = evaluation.state;
+        c.results = evaluation.results;
+        c.parts = evaluation.parts;
+        c.minClearance = evaluation.results.minClearance;
+        c.minBendRadius = evaluation.results.minBendRadius;
+        c.contactEnergy = evaluation.results.contactEnergy;
+        c.feasible = c.minClearance >= 0.0 && c.minBendRadius >= options_.minBendRadius;
+        return c;
+    }
+
+    RefinementResult LocalRefiner::refine(Minimizer &minimizer, const RefinementWeights &weights)
+    {
+        weights.validate();
+        const auto begin = std::chrono::steady_clock::now();
+        weights_ = weights;
+        archive_.clear();
+        archiveNext_ = 0;
+        last_ = Evaluation{};
+        innerSolves_ = failedSolves_ = evaluations_ = 0;
+
+        const BoxBounds box = bounds();
+        Eigen::VectorXd x0(static_cast<int>(variables_.size()));
+        for (std::size_t i = 0; i < variables_.size(); ++i)
+            x0[static_cast<int>(i)] = variables_[i].read(rod_);
+        x0 = box.project(x0);
+
+        RefinementResult result;
+        result.optimizer = minimizer.name();
+        // q: a cold solve (the solver ramps gravity itself) at the start design and full gravity.
+        result.before = configuration(evaluate(x0, 1.0), x0);
+
+        const bool constrained = minimizer.supportsConstraints();
+        Eigen::VectorXd x = x0;
+        for (int stage = 1; stage <= options_.gravityStages; ++stage)
+        {
+            const double factor = static_cast<double>(stage) / options_.gravityStages;
+            MinimizationProblem problem;
+            problem.bounds = box;
+            problem.start = x;
+            problem.objective = [this, factor, constrained](const Eigen::VectorXd &point) {
+                ++evaluations_;
+                return objectiveValue(evaluate(point, factor), constrained);
+            };
+            if (constrained)
+            {
+                problem.constraintCount = 2;
+                problem.constraints = [this, factor](const Eigen::VectorXd &point) {
+                    return evaluate(point, factor).constraints;
+                };
+            }
+            RefinementStage record{factor, minimizer.minimize(problem)};
+            if (std::isfinite(record.minimizer.f))
+                x = record.minimizer.x;
+            result.stages.push_back(std::move(record));
+        }
+
+        const Evaluation &optimum = evaluate(x, 1.0);
+        result.after = configuration(optimum, x);
+        // Leave the rod in q(x*): the last solve may have been at another point (cache hit).
+        applyDesign(x);
+        rod_.setGravity(fullGravity_);
+        if (optimum.converged)
+            rod_.setState(optimum.state);
+        result.evaluations = evaluations_;
+        result.innerSolves = innerSolves_;
+        result.failedSolves = failedSolves_;
+        result.seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
+        return result;
+    }
+}  // namespace flexroute

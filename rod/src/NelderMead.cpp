@@ -1,0 +1,237 @@
+#include "flexroute/rod/NelderMead.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "flexroute/statespace/Errors.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        constexpr double infinity = std::numeric_limits<double>::infinity();
+
+        struct Coefficients
+        {
+            double reflection{1.0};
+            double expansion{2.0};
+            double contraction{0.5};
+            double shrink{0.5};
+        };
+
+        Coefficients coefficientsFor(int n, bool adaptive)
+        {
+            Coefficients c;
+            if (adaptive && n >= 2)
+            {
+                c.expansion = 1.0 + 2.0 / n;
+                c.contraction = 0.75 - 0.5 / n;
+                c.shrink = 1.0 - 1.0 / n;
+            }
+            return c;
+        }
+
+        struct Vertex
+        {
+            Eigen::VectorXd z;  // scaled, inside the scaled box
+            Eigen::VectorXd x;  // the evaluated point
+            double f{infinity};
+        };
+
+        struct BudgetExhausted
+        {
+        };
+
+        /** One or two simplex runs over one problem; owns the evaluation count and the best point. */
+        class SimplexSearch
+        {
+        public:
+            SimplexSearch(const MinimizationProblem &problem, const NelderMeadOptions &options)
+              : problem_(problem)
+              , options_(options)
+              , n_(problem.bounds.size())
+              , coefficients_(coefficientsFor(n_, options.adaptive))
+              , zLower_(problem.bounds.toScaled(problem.bounds.lower()))
+              , zUpper_(problem.bounds.toScaled(problem.bounds.upper()))
+            {
+            }
+
+            MinimizerResult run()
+            {
+                MinimizerResult result;
+                Termination termination = Termination::EvaluationBudget;
+                try
+                {
+                    best_ = evaluate(problem_.bounds.toScaled(problem_.start));
+                    termination = simplexRun(best_);
+                    if (termination == Termination::Converged && options_.restart)
+                        termination = simplexRun(best_);
+                }
+                catch (const BudgetExhausted &)
+                {
+                    termination = Termination::EvaluationBudget;
+                }
+                if (!std::isfinite(best_.f))
+                    termination = Termination::Failed;
+                result.x = best_.x;
+                result.f = best_.f;
+                result.evaluations = evaluations_;
+                result.iterations = iterations_;
+                result.termination = termination;
+                result.message = std::string("nelder-mead: ") + toString(termination) + " after " +
+                                 std::to_string(evaluations_) + " evaluations, " + std::to_string(iterations_) +
+                                 " iterations";
+                return result;
+            }
+
+        private:
+            Vertex evaluate(const Eigen::VectorXd &z)
+            {
+                if (evaluations_ >= options_.maxEvaluations)
+                    throw BudgetExhausted{};
+                Vertex v;
+                v.z = z.cwiseMax(zLower_).cwiseMin(zUpper_);
+                v.x = problem_.bounds.project(problem_.bounds.fromScaled(v.z));
+                const double f = problem_.objective(v.x);
+                ++evaluations_;
+                v.f = std::isfinite(f) ? f : infinity;  // failed evaluations (inf, NaN) are +inf
+                if (v.f < best_.f)
+                    best_ = v;
+                return v;
+            }
+
+            std::vector<Vertex> initialSimplex(const Vertex &start)
+            {
+                std::vector<Vertex> simplex{start};
+                for (int i = 0; i < n_; ++i)
+                {
+                    Eigen::VectorXd z = start.z;
+                    const double step = options_.initialStep;
+                    if (z[i] + step <= zUpper_[i])
+                        z[i] += step;
+                    else if (z[i] - step >= zLower_[i])
+                        z[i] -= step;
+                    else  // the box is narrower than the step: go to the farther bound
+                        z[i] = (zUpper_[i] - z[i] >= z[i] - zLower_[i]) ? zUpper_[i] : zLower_[i];
+                    simplex.push_back(evaluate(z));
+                }
+                std::stable_sort(simplex.begin(), simplex.end(),
+                                 [](const Vertex &a, const Vertex &b) { return a.f < b.f; });
+                return simplex;
+            }
+
+            // Lagarias et al.: the new vertex replaces the worst one and goes after all vertices of
+            // equal value.
+            static void replaceWorst(std::vector<Vertex> &simplex, Vertex v)
+            {
+                simplex.pop_back();
+                const auto at = std::upper_bound(simplex.begin(), simplex.end(), v.f,
+                                                 [](double f, const Vertex &u) { return f < u.f; });
+                simplex.insert(at, std::move(v));
+            }
+
+            bool converged(const std::vector<Vertex> &simplex) const
+            {
+                double size = 0.0;
+                for (const Vertex &v : simplex)
+                    size = std::max(size, (v.z - simplex.front().z).lpNorm<Eigen::Infinity>());
+                const double spread = simplex.back().f - simplex.front().f;
+                return size <= options_.xTolerance &&
+                       spread <= options_.fTolerance * (1.0 + std::abs(simplex.front().f));
+            }
+
+            Termination simplexRun(const Vertex &start)
+            {
+                std::vector<Vertex> simplex = initialSimplex(start);
+                while (!converged(simplex))
+                {
+                    ++iterations_;
+                    iterate(simplex);
+                }
+                return Termination::Converged;
+            }
+
+            void iterate(std::vector<Vertex> &simplex)
+            {
+                Eigen::VectorXd centroid = Eigen::VectorXd::Zero(n_);
+                for (int i = 0; i < n_; ++i)
+                    centroid += simplex[i].z;
+                centroid /= n_;
+                const Vertex &worst = simplex.back();
+                const double fBest = simplex.front().f;
+                const double fSecondWorst = simplex[n_ - 1].f;
+                const Coefficients &c = coefficients_;
+
+                Vertex reflected = evaluate(centroid + c.reflection * (centroid - worst.z));
+                if (fBest <= reflected.f && reflected.f < fSecondWorst)
+                    return replaceWorst(simplex, std::move(reflected));
+                if (reflected.f < fBest)
+                {
+                    Vertex expanded = evaluate(centroid + c.reflection * c.expansion * (centroid - worst.z));
+                    return replaceWorst(simplex, expanded.f < reflected.f ? std::move(expanded) : std::move(reflected));
+                }
+                if (reflected.f < worst.f)
+                {
+                    Vertex outside = evaluate(centroid + c.contraction * (reflected.z - centroid));
+                    if (outside.f <= reflected.f)
+                        return replaceWorst(simplex, std::move(outside));
+                }
+                else
+                {
+                    Vertex inside = evaluate(centroid + c.contraction * (worst.z - centroid));
+                    if (inside.f < worst.f)
+                        return replaceWorst(simplex, std::move(inside));
+                }
+                shrink(simplex);
+            }
+
+            void shrink(std::vector<Vertex> &simplex)
+            {
+                const Eigen::VectorXd anchor = simplex.front().z;
+                for (int i = 1; i <= n_; ++i)
+                    simplex[i] = evaluate(anchor + coefficients_.shrink * (simplex[i].z - anchor));
+                std::stable_sort(simplex.begin(), simplex.end(),
+                                 [](const Vertex &a, const Vertex &b) { return a.f < b.f; });
+            }
+
+            const MinimizationProblem &problem_;
+            const NelderMeadOptions &options_;
+            int n_;
+            Coefficients coefficients_;
+            Eigen::VectorXd zLower_;
+            Eigen::VectorXd zUpper_;
+            Vertex best_;
+            int evaluations_{0};
+            int iterations_{0};
+        };
+    }  // namespace
+
+    void NelderMeadOptions::validate() const
+    {
+        if (!(initialStep > 0.0) || !std::isfinite(initialStep))
+            throw InvalidArgument("NelderMeadOptions: initialStep must be finite and > 0, got " +
+                                  formatNumber(initialStep));
+        if (!(xTolerance >= 0.0) || !std::isfinite(xTolerance))
+            throw InvalidArgument("NelderMeadOptions: xTolerance must be finite and >= 0, got " +
+                                  formatNumber(xTolerance));
+        if (!(fTolerance >= 0.0) || !std::isfinite(fTolerance))
+            throw InvalidArgument("NelderMeadOptions: fTolerance must be finite and >= 0, got " +
+                                  formatNumber(fTolerance));
+        if (maxEvaluations < 1)
+            throw InvalidArgument("NelderMeadOptions: maxEvaluations must be >= 1, got " +
+                                  std::to_string(maxEvaluations));
+    }
+
+    NelderMead::NelderMead(NelderMeadOptions options) : options_(options) { options_.validate(); }
+
+    MinimizerResult NelderMead::minimize(const MinimizationProblem &problem)
+    {
+        problem.validate();
+        MinimizationProblem projected = problem;
+        projected.start = problem.bounds.project(problem.start);
+        return SimplexSearch(projected, options_).run();
+    }
+}  // namespace flexroute

@@ -1,0 +1,20 @@
+#include "flexroute/rod/SolveReport.h"
+
+namespace flexroute
+{
+    const char *toString(SolveStatus status)
+    {
+        switch (status)
+        {
+            case SolveStatus::Converged:
+                return "converged";
+            case SolveStatus::MaxIterations:
+                return "max-iterations";
+            case SolveStatus::LineSearchFailed:
+                return "line-search-failed";
+            case SolveStatus::ContinuationFailed:
+                return "continuation-failed";
+        }
+        return "unknown";
+    }
+}  // namespace flexroute

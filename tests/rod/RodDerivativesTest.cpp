@@ -1,0 +1,145 @@
+// Analytic gradient and Hessian against central finite differences in the rotation chart
+// p ⊗ exp(θ/2), and rigid-motion invariance of the elastic energy.
+
+#include <random>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include "RodTestSupport.h"
+#include "flexroute/rod/CosseratRod.h"
+#include "flexroute/rod/HalfSpaceContact.h"
+
+using namespace flexroute;
+
+namespace
+{
+    RodProperties testProperties()
+    {
+        RodProperties properties;
+        properties.bendingStiffness = 0.5;
+        properties.torsionalStiffness = 0.3;
+        properties.axialStiffness = 400.0;
+        properties.shearStiffness = 150.0;
+        properties.massPerLength = 2.0;
+        properties.radius = 0.01;
+        properties.contactStiffness = 2.0e5;
+        return properties;
+    }
+
+    CenterLine curvedLine(int elements)
+    {
+        return test::sampledCurve({test::line(150.0), test::arc(200.0, 120.0, Eigen::Vector3d(0.0, 0.6, 0.8)), test::line(100.0)},
+                                  Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), elements);
+    }
+
+    RodState randomState(const CosseratRod &rod, std::mt19937 &random, double positionNoise, double angleNoise)
+    {
+        std::normal_distribution<double> normal(0.0, 1.0);
+        RodState state = rod.initialState();
+        for (Eigen::Vector3d &p : state.positions)
+            p += positionNoise * Eigen::Vector3d(normal(random), normal(random), normal(random));
+        for (Eigen::Quaterniond &q : state.rotations)
+        {
+            const Eigen::Vector3d axis(normal(random), normal(random), normal(random));
+            q = q * Eigen::Quaterniond(Eigen::AngleAxisd(angleNoise * axis.norm(), axis.normalized()));
+        }
+        return state;
+    }
+
+    Eigen::VectorXd unit(int size, int index, double step)
+    {
+        Eigen::VectorXd e = Eigen::VectorXd::Zero(size);
+        e[index] = step;
+        return e;
+    }
+
+    void checkDerivatives(CosseratRod &rod, const RodState &state)
+    {
+        const int n = rod.dofCount();
+        Eigen::VectorXd gradient;
+        BandedHessian hessian(rod.freeBlockCount());
+        rod.assemble(state, 1.0, gradient, &hessian);
+        const Eigen::MatrixXd analytic = hessian.toDense();
+        Eigen::VectorXd steps(n);
+        for (int k = 0; k < rod.freeBlockCount(); ++k)
+            steps.segment<3>(3 * k).setConstant(rod.isRotationBlock(k) ? 1e-4 : 1e-4 * rod.blockLength(k));
+        auto energyAt = [&](const Eigen::VectorXd &step) { return rod.energy(rod.retract(state, step), 1.0); };
+        Eigen::VectorXd numericGradient(n);
+        for (int i = 0; i < n; ++i)
+            numericGradient[i] = (energyAt(unit(n, i, steps[i])) - energyAt(unit(n, i, -steps[i]))) / (2.0 * steps[i]);
+        const double gradientScale = gradient.lpNorm<Eigen::Infinity>();
+        ASSERT_GT(gradientScale, 0.0);
+        for (int i = 0; i < n; ++i)
+            EXPECT_NEAR(gradient[i], numericGradient[i], 1e-6 * gradientScale) << "gradient entry " << i;
+        const double hessianScale = analytic.lpNorm<Eigen::Infinity>();
+        double worst = 0.0;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j <= i; ++j)
+            {
+                const Eigen::VectorXd ei = unit(n, i, steps[i]);
+                const Eigen::VectorXd ej = unit(n, j, steps[j]);
+                const double numeric = (energyAt(ei + ej) - energyAt(ei - ej) - energyAt(ej - ei) + energyAt(-ei - ej)) /
+                                       (4.0 * steps[i] * steps[j]);
+                worst = std::max(worst, std::abs(numeric - analytic(i, j)) / hessianScale);
+            }
+        EXPECT_LT(worst, 1e-6);
+    }
+}  // namespace
+
+TEST(RodDerivatives, GradientAndHessianMatchFiniteDifferencesWithClampsTwistGravityAndContact)
+{
+    CosseratRod rod(curvedLine(7), testProperties(), true);
+    rod.setTwist(CosseratRod::End::Start, 0.4);
+    rod.setTwist(CosseratRod::End::Goal, -1.1);
+    rod.setLengthScale(1.07);
+    rod.setGravity(Eigen::Vector3d(1.0, -2.0, -9.81));
+    // A floor that some nodes of the perturbed rod penetrate (centre-lines near y = 0 ± 10 mm).
+    const HalfSpaceContact floor(Eigen::Vector3d(0.0, 0.0, -3.0), Eigen::Vector3d(0.2, 0.1, 1.0));
+    rod.setContactField(&floor);
+    std::mt19937 random(7);
+    for (int trial = 0; trial < 3; ++trial)
+    {
+        const RodState state = randomState(rod, random, 0.004, 0.3);
+        int touching = 0;
+        for (const Eigen::Vector3d &p : state.positions)
+            touching += floor.query(1000.0 * p).distance < 10.0 ? 1 : 0;
+        ASSERT_GT(touching, 0);
+        checkDerivatives(rod, state);
+    }
+}
+
+TEST(RodDerivatives, GradientAndHessianMatchForFreeEndsAndStraightRest)
+{
+    CosseratRod rod(curvedLine(6), testProperties(), false);
+    rod.setClamped(CosseratRod::End::Goal, false);
+    std::mt19937 random(11);
+    checkDerivatives(rod, randomState(rod, random, 0.01, 0.5));
+    rod.setClamped(CosseratRod::End::Start, false);
+    checkDerivatives(rod, randomState(rod, random, 0.01, 0.5));
+}
+
+TEST(RodDerivatives, ElasticEnergyIsInvariantUnderRigidMotions)
+{
+    CosseratRod rod(curvedLine(12), testProperties(), true);
+    rod.setClamped(CosseratRod::End::Start, false);
+    rod.setClamped(CosseratRod::End::Goal, false);
+    std::mt19937 random(3);
+    const RodState state = randomState(rod, random, 0.01, 0.4);
+    EnergyParts before;
+    rod.energy(state, 1.0, &before);
+    ASSERT_GT(before.elastic(), 1e-3);
+    const Eigen::Quaterniond turn(Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
+    const Eigen::Vector3d shift(0.4, -1.2, 2.5);
+    RodState moved = state;
+    for (Eigen::Vector3d &p : moved.positions)
+        p = turn * p + shift;
+    for (Eigen::Quaterniond &q : moved.rotations)
+        q = turn * q;
+    EnergyParts after;
+    rod.energy(moved, 1.0, &after);
+    EXPECT_NEAR(after.stretchShear, before.stretchShear, 1e-12 * before.elastic());
+    EXPECT_NEAR(after.bendTwist, before.bendTwist, 1e-12 * before.elastic());
+    // Gravity is not invariant: it sees the shift.
+    EXPECT_GT(std::abs(after.gravity - before.gravity), 1.0);
+}
