@@ -1,0 +1,56 @@
+#ifndef FLEXROUTE_LOOP_LOOPOPTIONS_H
+#define FLEXROUTE_LOOP_LOOPOPTIONS_H
+
+#include "flexroute/rod/IpoptMinimizer.h"
+#include "flexroute/rod/LocalRefiner.h"
+#include "flexroute/rod/NelderMead.h"
+
+namespace flexroute
+{
+    /** \brief Settings of the routing loop (runRoutingLoop) that the scenario does not carry. The
+        scenario gives the routing weights w_L, w_φ, w_N, the optimiser, the rod elements, gravity,
+        the feedback budget and ε; everything else is here. */
+    struct LoopOptions
+    {
+        /** \brief Start value of w_r, the weight of the bend penalty of Eq. 23 (Nelder–Mead only; per mm³).
+            0: the bend limit is only enforced once Algorithm 2 has raised w_r by ε. */
+        double bendWeight{0.0};
+        /** \brief Algorithm 2 stops when an incremented weight becomes larger than this (paper: 1). */
+        double weightLimit{1.0};
+        /** \brief Relative slack on r_min when judging acceptability: r >= r_min (1 − slack). The rod's
+            discrete curvature of an arc clamped at exactly r_min already dips below r_min by round-off
+            and discretisation; 0 = the strict test. Reported `feasible` is always the strict test. */
+        double bendRadiusSlack{1e-3};
+        /** \brief When the start design's q is acceptable but the optimiser's q* is not (Eq. 23 has no
+            term against contact while w_φ is small, so shortening can pull the component onto an
+            obstacle), report q as the refined configuration instead (LoopIteration::keptStart). */
+        bool keepAcceptableStart{true};
+        /** \brief Largest spacing of the reported refined samples [mm] (route.json asks for <= 1 mm). */
+        double sampleSpacing{1.0};
+        /** \brief Refiner settings; minBendRadius is overwritten with the component's r_min. The loop
+            narrows the λ box to [0.99, 1.05]: a component cut more than 1 % short of its route is
+            stretched far beyond what a hose or cable takes (the rod caps EA, so the model would
+            allow it cheaply), and deep trial penetrations make the inner solves slow. */
+        LocalRefinerOptions refiner;
+        /** \brief Nelder–Mead settings (per gravity stage). */
+        NelderMeadOptions nelderMead{1.0, 1e-3, 1e-6, 150, true, true};
+        /** \brief Ipopt settings (per gravity stage). */
+        IpoptOptions ipopt;
+
+        LoopOptions()
+        {
+            refiner.lengthScaleLower = 0.99;
+            refiner.lengthScaleUpper = 1.05;
+            ipopt.finiteDifferenceStep = 1e-4;
+            ipopt.tolerance = 1e-5;
+            ipopt.acceptableTolerance = 1e-3;
+            ipopt.maxIterations = 40;
+            ipopt.maxEvaluations = 400;
+        }
+
+        /** \brief \throws InvalidArgument naming the first out-of-range field. */
+        void validate() const;
+    };
+}  // namespace flexroute
+
+#endif
