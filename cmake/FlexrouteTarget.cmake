@@ -1,3 +1,5 @@
+include(GNUInstallDirs)
+
 # Common compile settings for every flexroute target.
 function(flexroute_compile_options target)
   target_compile_options(${target} PRIVATE -Wall -Wextra -Wpedantic)
@@ -18,4 +20,17 @@ function(flexroute_library name)
     $<INSTALL_INTERFACE:include>)
   target_link_libraries(flexroute_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   flexroute_compile_options(flexroute_${name})
+  flexroute_install_library(${name})
+endfunction()
+
+# Every flexroute_<name> library installs into the export set flexrouteTargets (see
+# FlexroutePackage.cmake), with its public headers.
+function(flexroute_install_library name)
+  install(TARGETS flexroute_${name} EXPORT flexrouteTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+    INCLUDES DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  install(DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+  set_property(GLOBAL APPEND PROPERTY FLEXROUTE_INSTALLED_LIBRARIES ${name})
 endfunction()

@@ -10,12 +10,16 @@
 #include "Options.h"
 #include "OutputDirectory.h"
 #include "Progress.h"
+#include "RefinedJson.h"
 #include "RouteJson.h"
+#include "flexroute/loop/ClearanceProfiles.h"
+#include "flexroute/loop/FeedbackLoop.h"
 #include "flexroute/planners/NominalRouter.h"
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
+#include "flexroute/writers/ReportWriter.h"
 
 namespace flexroute::cli
 {
@@ -80,7 +84,7 @@ namespace flexroute::cli
         }
 
         nlohmann::json statsJson(const Scenario &scenario, const RouterStats &stats, double prepareWorld,
-                                 double total)
+                                 double refine, double total)
         {
             return {{"strategy", toString(scenario.routing.strategy)},
                     {"sweep", scenario.routing.sweep},
@@ -94,19 +98,77 @@ namespace flexroute::cli
                      {{"prepare", prepareWorld + stats.prepareTime},
                       {"sweep", stats.sweepTime},
                       {"search", stats.searchTime},
-                      {"refine", 0.0},
+                      {"refine", refine},
                       {"total", total}}}};
         }
 
-        std::string summaryLine(const Scenario &scenario, const RouterResult &result)
+        /** What a route command produced: the router's answer and, when the loop ran, its result. */
+        struct RoutingOutcome
         {
-            char line[256];
-            if (result.solved())
-                std::snprintf(line, sizeof line, "%s: solved, length %.3f mm, %d bends, cost %.4f",
-                              scenario.name.c_str(), result.route.length(), result.route.bendCount(), result.cost);
-            else
+            RouterResult router;
+            std::optional<RoutingLoopResult> loop;
+            double refineSeconds{0.0};
+            std::string note;
+        };
+
+        RoutingOutcome routeNominal(const Scenario &scenario, const std::shared_ptr<const World> &world,
+                                    const Progress &progress)
+        {
+            NominalRouter router(makeWorldEnvironment(world, scenario.component), scenario.start, scenario.goal,
+                                 RouterSettings::fromScenario(scenario));
+            std::string lastPhase;
+            RoutingOutcome outcome;
+            outcome.router = router.solve(&interrupted, [&](const RouterProgress &update) {
+                if (update.phase != lastPhase)
+                    progress.stage(update.phase);
+                lastPhase = update.phase;
+            });
+            return outcome;
+        }
+
+        RoutingOutcome routeWithLoop(const Scenario &scenario, const World &world, const Progress &progress)
+        {
+            std::string lastPhase;
+            int lastIteration = -1;
+            RoutingLoopResult loop =
+                runRoutingLoop(scenario, world, LoopOptions{}, &interrupted, [&](const LoopProgress &update) {
+                    if (update.phase == lastPhase && update.iteration == lastIteration)
+                        return;
+                    lastPhase = update.phase;
+                    lastIteration = update.iteration;
+                    char detail[160];
+                    std::snprintf(detail, sizeof detail, "iteration %d, w_L %.2f, w_phi %.2f, w_r %.2f",
+                                  update.iteration, update.weights.length, update.weights.clearance,
+                                  update.weights.bend);
+                    progress.stage(update.phase, detail);
+                });
+            RoutingOutcome outcome;
+            outcome.router = loop.router;
+            outcome.refineSeconds = loop.timings.refine;
+            if (loop.status == LoopStatus::NominalOnly || loop.status == LoopStatus::NotAccepted)
+                outcome.note = loop.message;
+            outcome.loop = std::move(loop);
+            return outcome;
+        }
+
+        std::string summaryLine(const Scenario &scenario, const RoutingOutcome &outcome)
+        {
+            const RouterResult &result = outcome.router;
+            char line[320];
+            if (!result.solved())
+            {
                 std::snprintf(line, sizeof line, "%s: %s: %s", scenario.name.c_str(), toString(result.status),
                               result.message.c_str());
+                return line;
+            }
+            int used = std::snprintf(line, sizeof line, "%s: solved, length %.3f mm, %d bends, cost %.4f",
+                                     scenario.name.c_str(), result.route.length(), result.route.bendCount(),
+                                     result.cost);
+            if (outcome.loop && outcome.loop->refined && used > 0 && used < static_cast<int>(sizeof line))
+                std::snprintf(line + used, sizeof line - static_cast<std::size_t>(used),
+                              "; refined (%s): %s, min clearance %.3f mm, %d feedback iterations",
+                              outcome.loop->optimizer.c_str(), outcome.loop->after.feasible ? "feasible" : "NOT feasible",
+                              outcome.loop->after.minClearance, outcome.loop->feedbackIterations);
             return line;
         }
     }  // namespace
@@ -144,32 +206,41 @@ namespace flexroute::cli
         progress.stage("world ready", std::to_string(world->triangleCount()) + " triangles, " +
                                           std::to_string(world->obstacleCount()) + " obstacles");
 
-        NominalRouter router(makeWorldEnvironment(world, scenario.component), scenario.start, scenario.goal,
-                             RouterSettings::fromScenario(scenario));
-        std::string lastPhase;
-        const RouterResult result = router.solve(&interrupted, [&](const RouterProgress &update) {
-            if (update.phase != lastPhase)
-                progress.stage(update.phase);
-            lastPhase = update.phase;
-        });
-        if (result.status == RouterStatus::Cancelled || interrupted.load())
+        RoutingOutcome outcome = (*variables)["nominal-only"].as<bool>() ? routeNominal(scenario, world, progress)
+                                                                         : routeWithLoop(scenario, *world, progress);
+        if (outcome.router.status == RouterStatus::Cancelled || interrupted.load())
         {
             std::fprintf(stderr, "flexroute route: interrupted; nothing written\n");
             return 130;
         }
+        const RouterResult &result = outcome.router;
 
         nlohmann::json out{{"format", "flexroute-route/1"},
                            {"scenario", scenario.name},
                            {"status", result.solved() ? "solved" : "no_route"},
-                           {"message", result.solved() ? "" : std::string(toString(result.status)) + ": " + result.message}};
+                           {"message", result.solved() ? outcome.note
+                                                       : std::string(toString(result.status)) + ": " + result.message}};
         if (result.solved())
             out["nominal"] = nominalJson(result.route, result.cost, scenario.component, *world);
-        out["stats"] = statsJson(scenario, result.stats, prepareWorld, progress.elapsed());
+        if (outcome.loop && outcome.loop->refined)
+            out["refined"] = refinedJson(*outcome.loop);
+        out["stats"] = statsJson(scenario, result.stats, prepareWorld, outcome.refineSeconds, progress.elapsed());
 
         OutputDirectory directory((*variables)["output"].as<std::string>());
         directory.add("route.json", out.dump(2) + "\n");
+        if (result.solved())
+        {
+            progress.stage("writing", "bend table, meshes, plots, viewer, report");
+            for (auto &[name, contents] : engineerOutputs(scenario, *world, out))
+                directory.add(name, std::move(contents));
+        }
+        if (outcome.loop && outcome.loop->refined)
+        {
+            directory.add("clearance-profiles.csv", clearanceProfilesCsv(*outcome.loop));
+            directory.add("feedback-profiles.csv", feedbackProfilesCsv(*outcome.loop));
+        }
         directory.commit();
-        std::printf("%s -> %s/route.json\n", summaryLine(scenario, result).c_str(), directory.path().c_str());
+        std::printf("%s -> %s/route.json\n", summaryLine(scenario, outcome).c_str(), directory.path().c_str());
         return result.solved() ? kSolved : kNoRoute;
     }
 }  // namespace flexroute::cli

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "Commands.h"
+#include "flexroute/scene/MakeSceneCommand.h"
 
 namespace
 {
@@ -21,6 +22,10 @@ namespace
          &flexroute::cli::runRoute},
         {"validate", "check a scenario file and its world (meshes, ports) without routing",
          &flexroute::cli::runValidate},
+        {"verify", "independently check a route.json against its scenario (rules, ports, collisions, figures)",
+         &flexroute::cli::runVerify},
+        {"make-scene", "generate a procedural scene (engine-bay) with a seed: STL and scenario file",
+         &flexroute::cli::runMakeScene},
     };
 
     void printUsage(std::FILE *out)

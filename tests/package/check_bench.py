@@ -1,0 +1,54 @@
+#!/usr/bin/python3
+"""Runs a short flexroute-bench on a small scenario with every registered planner and checks that
+every run finished, the log converted to a database with one row per run, and the summary lists
+every planner. usage: check_bench.py FLEXROUTE_BENCH SCENARIO OUTDIR"""
+import csv
+import os
+import shutil
+import sqlite3
+import subprocess
+import sys
+
+PLANNERS = ['RRTConnect', 'RRT', 'RRTstar', 'InformedRRTstar', 'PRM', 'PRMstar', 'BITstar', 'KPIECE1',
+            'flexroute::GridRouter', 'flexroute::GridRouter[dijkstra]']
+# BIT* renames itself kBITstar (its k-nearest variant); Benchmark prefixes every name with geometric_.
+LOGGED = {p: 'geometric_' + ('kBITstar' if p == 'BITstar' else p) for p in PLANNERS}
+RUNS = 2
+
+exe, scenario, out = sys.argv[1:4]
+shutil.rmtree(out, ignore_errors=True)
+subprocess.run([exe, scenario, '-o', out, '--runs', str(RUNS), '--time-limit', '0.5', '--seed', '3',
+                '--planners', ','.join(PLANNERS)], check=True)
+conn = sqlite3.connect(os.path.join(out, 'results.db'))
+rows = conn.execute('SELECT plannerConfigs.name, COUNT(*) FROM runs JOIN plannerConfigs '
+                    'ON runs.plannerid = plannerConfigs.id GROUP BY plannerConfigs.name').fetchall()
+counts = dict(rows)
+failures = []
+for planner, logged in LOGGED.items():
+    if counts.get(logged) != RUNS:
+        failures.append('%s: %s runs in the database, expected %d' % (logged, counts.get(logged), RUNS))
+if sum(counts.values()) != RUNS * len(PLANNERS):
+    failures.append('database holds %d runs, expected %d' % (sum(counts.values()), RUNS * len(PLANNERS)))
+with open(os.path.join(out, 'summary.csv')) as f:
+    listed = {row['planner'] for row in csv.DictReader(f)}
+for logged in LOGGED.values():
+    if logged not in listed:
+        failures.append('%s missing from summary.csv' % logged)
+md = open(os.path.join(out, 'summary.md')).read()
+for logged in LOGGED.values():
+    if '| %s |' % logged not in md:
+        failures.append('%s missing from summary.md' % logged)
+for png in ('cost-vs-time.png', 'success-vs-time.png'):
+    if not os.path.getsize(os.path.join(out, png)) > 1000:
+        failures.append(png + ' missing or empty')
+# GridRouter is resolution complete and the open-box roadmap holds the straight route: it must solve
+# every run (the sampling planners may miss within 0.5 s on a loaded machine).
+for logged in (LOGGED['flexroute::GridRouter'], LOGGED['flexroute::GridRouter[dijkstra]']):
+    solved = conn.execute('SELECT COUNT(*) FROM runs JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id '
+                          'WHERE plannerConfigs.name = ? AND solution_cost IS NOT NULL', (logged,)).fetchone()[0]
+    if solved != RUNS:
+        failures.append('%s solved %d of %d runs' % (logged, solved, RUNS))
+if failures:
+    print('\n'.join(failures))
+    sys.exit(1)
+print('ok: %d planners x %d runs' % (len(PLANNERS), RUNS))
