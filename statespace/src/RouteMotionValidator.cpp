@@ -93,6 +93,19 @@ namespace flexroute
         return valid;
     }
 
+    bool RouteMotionValidator::isSteeredMotionValid(const ompl::base::State *s1, const ompl::base::State *s2) const
+    {
+        if (!si_->isValid(s2))
+            return false;
+        const SteeredPath path = space_->steer(s1, s2);
+        if (!path.connected())
+            return false;
+        if (path.count == 0)
+            return true;
+        const Route route = path.toRoute();
+        return route.checkManufacturing(space_->rules()).empty() && isFree(route);
+    }
+
     bool RouteMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
                                            std::pair<ompl::base::State *, double> &lastValid) const
     {
@@ -159,9 +172,25 @@ namespace flexroute
             best = low;
         }
 
+        // Planners (KPIECE, for one) add the last valid state to their tree as the motion s1 -> state,
+        // i.e. the route steered to it, which is not the prefix checked above. Accept a state only when
+        // that motion is valid itself; otherwise back off towards s1.
+        ompl::base::State *candidate = si_->allocState();
+        for (; best > 0; best /= 2)
+        {
+            space_->interpolateAlong(s1, s2, path, static_cast<double>(best) / n, candidate);
+            if (isSteeredMotionValid(s1, candidate))
+                break;
+        }
         const double t = static_cast<double>(best) / n;
         if (lastValid.first != nullptr)
-            space_->interpolateAlong(s1, s2, path, t, lastValid.first);
+        {
+            if (best > 0)
+                si_->copyState(lastValid.first, candidate);
+            else if (lastValid.first != s1)
+                si_->copyState(lastValid.first, s1);
+        }
+        si_->freeState(candidate);
         lastValid.second = t;
         ++invalid_;
         return false;

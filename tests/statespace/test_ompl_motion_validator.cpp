@@ -160,10 +160,14 @@ namespace
         const double length = 80.0 + 5.0 * kPi;
         const unsigned int n = f.space->validSegmentCount(a.get(), b.get());
         const double expected = std::floor(n * (40.0 + 10.0 * kPi / 6.0) / length) / n;
-        // The prefix test samples every 0.25 mm, so the boundary is resolved to that spacing.
-        EXPECT_NEAR(lastValid.second, expected, 1.0 / n + 1e-12);
+        // The last valid state is never past the collision, and planners that add it to their tree as
+        // the motion a -> last (KPIECE) must get a valid motion: a mid-arc state is not reachable by a
+        // steered route from a (it would need an l_min/2 leg), so the validator backs off to the
+        // straight leg, where the steered motion is the straight prefix itself.
+        EXPECT_LE(lastValid.second, expected + 1.0 / n + 1e-12);
+        EXPECT_GT(lastValid.second, 0.0);
         EXPECT_LE(positionOf(last.get()).x(), 45.0 + 1e-9);
-        EXPECT_GE(lastValid.second * length, 40.0);
+        EXPECT_TRUE(f.si->checkMotion(a.get(), last.get()));
     }
 
     TEST(RouteMotionValidator, UnconnectedPairIsInvalidAtTheStart)
@@ -298,3 +302,37 @@ namespace
             EXPECT_TRUE(f.validator->checkMotion(path.getState(i), path.getState(i + 1))) << "edge " << i;
     }
 }  // namespace
+
+namespace flexroute
+{
+    TEST(RouteMotionValidator, LastValidStateIsReachableByAValidMotion)
+    {
+        // Whatever a blocked motion reports as its last valid state, the motion from the start to that
+        // state must itself be valid: planners add exactly that motion to their trees.
+        Fixture f;
+        f.setup([](const Route &route) { return staysBelowX(route, 60.0); });
+        ompl::RNG rng(7);
+        int blockedWithProgress = 0;
+        for (int trial = 0; trial < 400; ++trial)
+        {
+            RouteState a(f.space), b(f.space), last(f.space);
+            const Eigen::Vector3d da(rng.uniformReal(-1, 1), rng.uniformReal(-1, 1), rng.uniformReal(-1, 1));
+            const Eigen::Vector3d db(rng.uniformReal(-1, 1), rng.uniformReal(-1, 1), rng.uniformReal(-1, 1));
+            if (da.norm() < 0.1 || db.norm() < 0.1)
+                continue;
+            RouteStateSpace::setPose(a.get(), {rng.uniformReal(-150, 40), rng.uniformReal(-150, 150), 0.0}, da);
+            RouteStateSpace::setPose(b.get(), {rng.uniformReal(-150, 150), rng.uniformReal(-150, 150), 0.0}, db);
+            std::pair<ob::State *, double> lastValid{last.get(), -1.0};
+            if (f.si->checkMotion(a.get(), b.get(), lastValid))
+                continue;
+            if (lastValid.second > 0.0)
+            {
+                ++blockedWithProgress;
+                EXPECT_TRUE(f.si->checkMotion(a.get(), last.get())) << "trial " << trial;
+            }
+            else
+                EXPECT_TRUE(f.space->equalStates(last.get(), a.get())) << "trial " << trial;
+        }
+        EXPECT_GT(blockedWithProgress, 10);
+    }
+}  // namespace flexroute

@@ -60,6 +60,9 @@ namespace flexroute
         static Route prefix(const Route &route, double length);
 
     private:
+        /** True when s2 is valid and the steered route s1 -> s2 is connected, within the rules and free. */
+        bool isSteeredMotionValid(const ompl::base::State *s1, const ompl::base::State *s2) const;
+
         bool routeIsValid(const SteeredPath &path, Route &route) const;
         bool isFree(const Route &route) const { return !isFree_ || isFree_(route); }
 
