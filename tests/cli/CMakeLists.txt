@@ -1,0 +1,20 @@
+# End-to-end: every scenario of the library is routed by the CLI, the result passes the independent
+# `flexroute verify`, and a second run gives the same route.json apart from timings.
+if(NOT TARGET flexroute)
+  return()
+endif()
+set(FLEXROUTE_CLI_CASES
+  "three-tori\;0" "open-box\;0" "wall-hole\;0" "l-duct\;0" "sag-contact\;0" "sealed-box\;1" "engine-bay\;0")
+foreach(case IN LISTS FLEXROUTE_CLI_CASES)
+  list(GET case 0 name)
+  list(GET case 1 expected)
+  if(name STREQUAL "engine-bay")
+    set(scenario engine-bay)
+  else()
+    set(scenario ${PROJECT_SOURCE_DIR}/scenarios/${name}.yaml)
+  endif()
+  add_test(NAME cli.route_verify.${name}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/route_and_verify.py $<TARGET_FILE:flexroute> ${scenario}
+            ${expected} ${CMAKE_CURRENT_BINARY_DIR}/${name})
+  set_tests_properties(cli.route_verify.${name} PROPERTIES TIMEOUT 600)
+endforeach()
