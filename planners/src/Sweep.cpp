@@ -61,7 +61,8 @@ namespace flexroute
             opposite_[i] = i < 13 ? i + 13 : i - 13;
         checkedMask_ = std::vector<std::atomic<std::uint32_t>>(static_cast<std::size_t>(grid.pointCount()));
         freeMask_ = std::vector<std::atomic<std::uint32_t>>(static_cast<std::size_t>(grid.pointCount()));
-        if (environment.distance)
+        distanceLimit_ = environment.freeDistance + 0.5 * std::sqrt(3.0) * grid.spacing();
+        if (environment.distance || environment.distanceBelow)
         {
             pointDistance_ = std::vector<std::atomic<float>>(static_cast<std::size_t>(grid.pointCount()));
             for (auto &d : pointDistance_)
@@ -98,7 +99,9 @@ namespace flexroute
         if (std::isnan(d))
         {
             // Rounded down to float so that it stays a lower bound.
-            const double exact = environment_.distance(grid_.position(c));
+            const Eigen::Vector3d p = grid_.position(c);
+            const double exact = environment_.distanceBelow ? environment_.distanceBelow(p, distanceLimit_)
+                                                            : environment_.distance(p);
             d = static_cast<float>(exact);
             if (static_cast<double>(d) > exact)
                 d = std::nextafter(d, -std::numeric_limits<float>::infinity());
@@ -126,7 +129,10 @@ namespace flexroute
         const double length = (b - a).norm();
         bool free = false;
         bool decided = false;
-        if (!pointDistance_.empty())
+        if (environment_.coarseDistance &&
+            (environment_.coarseDistance(a) + environment_.coarseDistance(b) - length) / 2.0 >= environment_.freeDistance)
+            decided = free = true;
+        if (!decided && !pointDistance_.empty())
         {
             const double da = pointDistance(point, c);
             const double db = pointDistance(grid_.index(cb), cb);
@@ -203,10 +209,10 @@ namespace flexroute
                 const double step = grid_.spacing() * neighbours_[n].cast<double>().norm();
                 if (cost[u] + weights_.length * step >= cost[v])
                     continue;  // cannot improve, whatever the clearance term
-                if (!gridEdgeFree(u, c, n, checked))
-                    continue;
+                // The cost (a few field lookups) before the validity (possibly a tube test): an edge
+                // that would not improve v is never tested. Same relaxations, same fields.
                 const double candidate = cost[u] + edgeCost(grid_.position(c), grid_.position(cn));
-                if (candidate < cost[v])
+                if (candidate < cost[v] && gridEdgeFree(u, c, n, checked))
                 {
                     cost[v] = candidate;
                     heap.push(static_cast<std::uint32_t>(v), candidate);

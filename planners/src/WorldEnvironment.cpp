@@ -18,19 +18,23 @@ namespace flexroute
         };
         environment.clearanceCost = [world](const Eigen::Vector3d &p) { return world->clearanceCost(p); };
         // World::isSegmentFree reports a tube free whenever min d >= r·(1 + kTubeTolerance) and never
-        // when some centre-line point has d < r, so these thresholds agree with it exactly. Exact
-        // distances are cheap for primitives; with meshes the distance field minus its error bound
-        // is the (still valid) lower bound, and the collision shortcut is left to the tube test.
+        // when some centre-line point has d < r (for meshes: the capsule of radius >= r around a
+        // segment whose end lies within r of a triangle hits it), so these thresholds agree with it
+        // exactly. d is exact (World::distance); with meshes, where an exact query walks the
+        // triangle hierarchy, the distance field minus its error bound is tried first and decides
+        // the grid edges away from the surfaces, and the exact query stops at the sweep's limit.
         environment.freeDistance = tube * (1.0 + World::kTubeTolerance);
-        if (world->triangleCount() == 0)
+        environment.blockedDistance = tube;
+        environment.distance = [world](const Eigen::Vector3d &p) { return world->distance(p); };
+        if (world->triangleCount() > 0)
         {
-            environment.distance = [world](const Eigen::Vector3d &p) { return world->distance(p); };
-            environment.blockedDistance = tube;
-        }
-        else
-        {
+            environment.distanceBelow = [world](const Eigen::Vector3d &p, double limit) {
+                return world->distanceBelow(p, limit);
+            };
             const double error = world->fieldErrorBound();
-            environment.distance = [world, error](const Eigen::Vector3d &p) { return world->fieldDistance(p) - error; };
+            environment.coarseDistance = [world, error](const Eigen::Vector3d &p) {
+                return world->fieldDistance(p) - error;
+            };
         }
         return environment;
     }

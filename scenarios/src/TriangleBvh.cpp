@@ -8,6 +8,8 @@
 
 #include "flexroute/statespace/Errors.h"
 
+#include "Parallel.h"
+
 namespace flexroute
 {
     namespace
@@ -179,25 +181,28 @@ namespace flexroute
         if (threads < 1)
             throw InvalidArgument("TriangleBvh: threads must be >= 1, got " + std::to_string(threads));
         const std::size_t n = mesh.triangles.size();
-        std::vector<Eigen::Vector3d> centroids(n);
-        std::vector<std::uint32_t> order(n);
-        for (std::size_t t = 0; t < n; ++t)
-        {
-            const auto &tri = mesh.triangles[t];
-            centroids[t] = (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
-            order[t] = static_cast<std::uint32_t>(t);
-        }
+        std::vector<BuildItem> order(n);
+        detail::parallelBlocks(n, threads, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t t = begin; t < end; ++t)
+            {
+                const auto &tri = mesh.triangles[t];
+                order[t].centroid = (mesh.vertices[tri[0]] + mesh.vertices[tri[1]] + mesh.vertices[tri[2]]) / 3.0;
+                order[t].triangle = static_cast<std::uint32_t>(t);
+            }
+        });
         nodes_.resize(subtreeNodes(n));
         orderBase_ = order.data();
         int parallelDepth = 0;
         while ((1 << parallelDepth) < threads)
             ++parallelDepth;
-        build(0, order.data(), order.data() + n, centroids, mesh, parallelDepth);
+        build(0, order.data(), order.data() + n, mesh, parallelDepth);
         orderBase_ = nullptr;
         corners_.resize(3 * n);
-        for (std::size_t k = 0; k < n; ++k)
-            for (int j = 0; j < 3; ++j)
-                corners_[3 * k + j] = mesh.vertices[mesh.triangles[order[k]][j]];
+        detail::parallelBlocks(n, threads, [&](std::size_t begin, std::size_t end) {
+            for (std::size_t k = begin; k < end; ++k)
+                for (int j = 0; j < 3; ++j)
+                    corners_[3 * k + j] = mesh.vertices[mesh.triangles[order[k].triangle][j]];
+        });
     }
 
     std::size_t TriangleBvh::subtreeNodes(std::size_t triangles) const
@@ -215,8 +220,8 @@ namespace flexroute
         return count;
     }
 
-    void TriangleBvh::build(std::size_t node, std::uint32_t *begin, std::uint32_t *end,
-                            const std::vector<Eigen::Vector3d> &centroids, const TriangleMesh &mesh, int parallelDepth)
+    void TriangleBvh::build(std::size_t node, BuildItem *begin, BuildItem *end, const TriangleMesh &mesh,
+                            int parallelDepth)
     {
         const std::size_t count = static_cast<std::size_t>(end - begin);
         Node &self = nodes_[node];
@@ -225,19 +230,19 @@ namespace flexroute
             self.first = static_cast<std::uint32_t>(begin - orderBase_);
             self.count = static_cast<std::uint32_t>(count);
             self.box.setEmpty();
-            for (const std::uint32_t *t = begin; t != end; ++t)
-                for (std::uint32_t v : mesh.triangles[*t])
+            for (const BuildItem *t = begin; t != end; ++t)
+                for (std::uint32_t v : mesh.triangles[t->triangle])
                     self.box.extend(mesh.vertices[v]);
             return;
         }
         Eigen::AlignedBox3d centroidBox;
-        for (const std::uint32_t *t = begin; t != end; ++t)
-            centroidBox.extend(centroids[*t]);
+        for (const BuildItem *t = begin; t != end; ++t)
+            centroidBox.extend(t->centroid);
         int axis = 0;
         centroidBox.sizes().maxCoeff(&axis);
-        std::uint32_t *mid = begin + count / 2;
-        std::nth_element(begin, mid, end, [&](std::uint32_t x, std::uint32_t y) {
-            return centroids[x][axis] < centroids[y][axis] || (centroids[x][axis] == centroids[y][axis] && x < y);
+        BuildItem *mid = begin + count / 2;
+        std::nth_element(begin, mid, end, [axis](const BuildItem &x, const BuildItem &y) {
+            return x.centroid[axis] < y.centroid[axis] || (x.centroid[axis] == y.centroid[axis] && x.triangle < y.triangle);
         });
         const std::size_t left = node + 1;
         const std::size_t right = left + subtreeNodes(count / 2);
@@ -245,22 +250,35 @@ namespace flexroute
         self.count = 0;
         if (parallelDepth > 0)
         {
-            std::thread worker([&] { build(left, begin, mid, centroids, mesh, parallelDepth - 1); });
-            build(right, mid, end, centroids, mesh, parallelDepth - 1);
+            std::thread worker([&] { build(left, begin, mid, mesh, parallelDepth - 1); });
+            build(right, mid, end, mesh, parallelDepth - 1);
             worker.join();
         }
         else
         {
-            build(left, begin, mid, centroids, mesh, 0);
-            build(right, mid, end, centroids, mesh, 0);
+            build(left, begin, mid, mesh, 0);
+            build(right, mid, end, mesh, 0);
         }
         nodes_[node].box = nodes_[left].box.merged(nodes_[right].box);
     }
 
     TriangleHit TriangleBvh::closest(const Eigen::Vector3d &p) const
     {
+        return closestWithin(p, std::numeric_limits<double>::infinity());
+    }
+
+    double TriangleBvh::distanceBelow(const Eigen::Vector3d &p, double limit) const
+    {
+        if (!(limit > 0.0))
+            return limit;
+        const TriangleHit hit = closestWithin(p, limit * limit);
+        return hit.triangle >= 0 ? std::min(hit.distance, limit) : limit;
+    }
+
+    TriangleHit TriangleBvh::closestWithin(const Eigen::Vector3d &p, double limitSq) const
+    {
         TriangleHit best;
-        double bestSq = std::numeric_limits<double>::infinity();
+        double bestSq = limitSq;
         std::pair<std::uint32_t, double> stack[128];
         int top = 0;
         stack[top++] = {0u, squaredDistanceToBox(nodes_[0].box, p)};

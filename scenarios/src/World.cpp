@@ -127,12 +127,27 @@ namespace flexroute
             return best;
         }
 
-        double distance(const Eigen::Vector3d &p) const
+        /** An upper bound of d(p) from the field (+inf where it gives none): value >= min(d, cap) − B,
+            so value + B < cap implies d <= value + B. */
+        double fieldUpperBound(const Eigen::Vector3d &p) const
         {
-            double best = solidDistance(p);
+            if (!field || !bounds.contains(p))
+                return kInfinity;
+            const double upper = field->value(p) + field->errorBound();
+            return upper < field->cap() ? upper * (1.0 + 1e-9) + 1e-9 : kInfinity;
+        }
+
+        double distance(const Eigen::Vector3d &p, double limit = kInfinity) const
+        {
+            double best = std::min(solidDistance(p), limit);
+            if (meshes.empty())
+                return best;
+            // Mesh queries never open subtrees beyond the field's upper bound: when the nearest
+            // obstacle is a mesh it lies within the bound, otherwise a solid is nearer anyway.
+            limit = std::min(limit, fieldUpperBound(p));
             for (std::size_t m = 0; m < meshes.size(); ++m)
                 if (distanceToBox(meshBoxes[m], p) < best)
-                    best = std::min(best, meshes[m]->signedDistance(p));
+                    best = std::min(best, meshes[m]->bvh().distanceBelow(p, std::min(best, limit)));
             return best;
         }
 
@@ -501,6 +516,7 @@ namespace flexroute
 
     double World::distance(const Eigen::Vector3d &p) const { return impl_->distance(p); }
     DistanceResult World::closest(const Eigen::Vector3d &p) const { return impl_->closest(p); }
+    double World::distanceBelow(const Eigen::Vector3d &p, double limit) const { return impl_->distance(p, limit); }
 
     double World::fieldDistance(const Eigen::Vector3d &p) const
     {

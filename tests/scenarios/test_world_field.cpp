@@ -99,6 +99,10 @@ TEST(WorldField, FieldWithinStatedBoundOfExactDistance)
                 << "obstacle " << world->closest(p).obstacle << ": " << reference.obstacleDistance(0, p) << " "
                 << reference.obstacleDistance(1, p) << " " << reference.obstacleDistance(2, p) << " "
                 << world->obstacle(2).signedDistance(p) << " at " << p.transpose();
+            // The pruned query the sweep uses: exact below the limit, the limit above it.
+            for (double limit : {2.0, 10.0, 40.0})
+                ASSERT_NEAR(world->distanceBelow(p, limit), std::min(exact, limit), 1e-9)
+                    << "limit " << limit << " at " << p.transpose();
             const double field = world->fieldDistance(p);
             ASSERT_LE(field, exact + bound) << p.transpose();
             ASSERT_GE(field, std::min(exact, world->fieldCap()) - bound) << p.transpose();

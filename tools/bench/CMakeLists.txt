@@ -14,7 +14,7 @@ if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/world.cpp)
 endif()
 
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/router.cpp AND TARGET flexroute_planners)
-  flexroute_benchmark(router flexroute::planners)
+  flexroute_benchmark(router flexroute::planners flexroute::scene)
   target_compile_definitions(bench_router PRIVATE FLEXROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 endif()
 

@@ -5,8 +5,19 @@
 //
 //   bench_router --benchmark_filter=Table1            # the table (Dijkstra without sweep takes ~1 min)
 //   bench_router --benchmark_filter=Resolution        # Fig. 6(b, c)
+//   bench_router --benchmark_filter=EngineBay         # issue 4's engine bay and Fig. 7(a)
+//
+// The engine bay (flexroute::scene, seed 1, full detail, about 1.14 M triangles) is generated once
+// into $TMPDIR/flexroute-bench-engine-bay and read back like the command line reads it.
+// EngineBayPrepare builds the World (mesh load, hierarchy, field); EngineBayRoute solves the AC
+// hose on a world built once, under the three priorities of Fig. 7(a), with the sweep's distance
+// shortcut as shipped ("exact": field bound first, then exact end-point distances) and as before
+// ("field": the field bound alone), side by side; the rest of the sweep is the same in both.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+#include <filesystem>
+#include <limits>
 #include <map>
 #include <memory>
 #include <string>
@@ -15,6 +26,7 @@
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
+#include "flexroute/scene/EngineBay.h"
 
 namespace
 {
@@ -110,8 +122,115 @@ namespace
             state.SkipWithError("the sealed box must have no route");
     }
 
+    std::string engineBayScenario()
+    {
+        static const std::string file = [] {
+            const std::filesystem::path directory =
+                std::filesystem::temp_directory_path() / "flexroute-bench-engine-bay";
+            std::filesystem::create_directories(directory);
+            scene::EngineBayOptions options;
+            options.seed = 1;
+            options.detail = scene::SceneDetail::Full;
+            scene::writeEngineBay(scene::generateEngineBay(options), options, directory.string());
+            return (directory / "engine-bay.yaml").string();
+        }();
+        return file;
+    }
+
+    const Prepared &engineBay()
+    {
+        static const Prepared bay = [] {
+            Prepared p;
+            p.scenario = readScenario(engineBayScenario());
+            p.world = World::build(p.scenario);
+            return p;
+        }();
+        return bay;
+    }
+
+    void EngineBayPrepare(benchmark::State &state)
+    {
+        const Scenario scenario = readScenario(engineBayScenario());
+        std::shared_ptr<const World> world;
+        for (auto _ : state)
+        {
+            world.reset();
+            world = World::build(scenario);
+        }
+        const World::Timings &t = world->timings();
+        state.counters["triangles"] = static_cast<double>(world->triangleCount());
+        state.counters["mesh_load_s"] = t.meshLoad;
+        state.counters["hierarchy_s"] = t.distanceHierarchy;
+        state.counters["field_s"] = t.distanceField;
+        state.counters["total_s"] = t.total;
+        state.counters["field_cell_mm"] = world->fieldCellSize();
+    }
+
+    /** Fig. 7(a)'s priorities: 0 length {1, 0, 0}, 1 clearance {w_L small, w_phi large}, 2 segments {1, 0, w_N large}. */
+    RoutingWeights priority(int which)
+    {
+        RoutingWeights w;
+        if (which == 1)
+        {
+            w.length = 0.01;
+            w.clearance = 1.0;
+        }
+        else if (which == 2)
+            w.segments = 1000.0;
+        return w;
+    }
+
+    void EngineBayRoute(benchmark::State &state)
+    {
+        const Prepared &p = engineBay();
+        RouterSettings settings = RouterSettings::fromScenario(p.scenario);
+        settings.weights = priority(static_cast<int>(state.range(0)));
+        settings.timeLimit = 120.0;
+        RoutingEnvironment environment = makeWorldEnvironment(p.world, p.scenario.component);
+        const bool fieldOnly = state.range(1) == 0;
+        if (fieldOnly)
+        {
+            // The shortcut before the exact end-point distances: the field bound alone, no collision shortcut.
+            environment.distance = environment.coarseDistance;
+            environment.coarseDistance = nullptr;
+            environment.distanceBelow = nullptr;
+            environment.blockedDistance = -std::numeric_limits<double>::infinity();
+        }
+        RouterResult result;
+        for (auto _ : state)
+        {
+            NominalRouter router(environment, p.scenario.start, p.scenario.goal, settings);
+            result = router.solve();
+        }
+        report(state, result);
+        if (!result.solved())
+            return;
+        int bends = 0;
+        for (const CurvePiece &piece : result.route.pieces())
+            bends += piece.isArc() ? 1 : 0;
+        state.counters["bends"] = bends;
+        state.counters["min_clearance_mm"] = p.world->routeDistance(result.route) - p.scenario.component.radius;
+        state.counters["sweep_tube_tests"] = static_cast<double>(result.stats.sweepEdgesChecked);
+        state.counters["sweep_optimum"] = result.stats.sweepOptimum;
+        state.counters["cost"] = result.cost;
+        state.SetLabel(std::string(state.range(0) == 0 ? "length" : state.range(0) == 1 ? "clearance" : "segments") +
+                       (fieldOnly ? " field" : " exact"));
+    }
+
     void registerAll()
     {
+        benchmark::RegisterBenchmark("EngineBayPrepare", EngineBayPrepare)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->Iterations(3);
+        for (int which : {0, 1, 2})
+            for (int exact : {0, 1})
+                benchmark::RegisterBenchmark("EngineBayRoute", EngineBayRoute)
+                    ->Args({which, exact})
+                    ->ArgNames({"priority", "exact"})
+                    ->Unit(benchmark::kMillisecond)
+                    ->UseRealTime()
+                    ->Iterations(3);
         const std::pair<SearchStrategy, bool> table[] = {
             {SearchStrategy::Dijkstra, false},   {SearchStrategy::Dijkstra, true},   {SearchStrategy::BiDijkstra, false},
             {SearchStrategy::BiDijkstra, true},  {SearchStrategy::AStarEuclid, false}, {SearchStrategy::AStarEuclid, true},

@@ -40,6 +40,16 @@ namespace flexroute
             meaningful when distance is exact). Both thresholds must make the answer agree with
             isSegmentFree. */
         std::function<double(const Eigen::Vector3d &)> distance;
+        /** \brief Optional cheaper lower bound of d(p) (e.g. a distance field minus its error
+            bound), tried before \e distance: the sweep decides a grid edge free when
+            (c(a) + c(b) - L)/2 >= freeDistance and computes \e distance only for the end points
+            of edges this does not decide. Never used with blockedDistance. */
+        std::function<double(const Eigen::Vector3d &)> coarseDistance;
+        /** \brief Optional: min(d(p), limit), exact below \e limit (> blockedDistance). When set, the
+            sweep calls it instead of \e distance with limit = freeDistance + half the longest grid
+            edge (two end points at least that far decide any grid edge by the Lipschitz bound),
+            which lets a mesh query stop early. */
+        std::function<double(const Eigen::Vector3d &, double)> distanceBelow;
         /** \brief See distance: a tube whose centre-line keeps d >= freeDistance is free. */
         double freeDistance{std::numeric_limits<double>::infinity()};
         /** \brief See distance: a centre-line point with d < blockedDistance collides. */

@@ -42,8 +42,11 @@ namespace flexroute
         would make the fields count grid steps rather than construction segments). A port off the
         grid is joined by straight segments to the (up to 8) corners of its grid cell. The two
         threads share one validity cache of the grid edges (atomic bit masks), so each grid edge is
-        tested at most about once. With RoutingEnvironment::distance, each grid point's distance is
-        computed once and most grid edges are decided by the Lipschitz bound without a tube test. */
+        tested at most about once. With RoutingEnvironment::coarseDistance, an edge whose two ends
+        are far enough from obstacles by that cheap bound is free without more work; with
+        RoutingEnvironment::distance, the end points of the other edges get their distance (computed
+        once per grid point), and most grid edges are decided by the Lipschitz bound or an end point
+        in collision without a tube test. */
     class Sweep
     {
     public:
@@ -78,6 +81,7 @@ namespace flexroute
         mutable std::vector<std::atomic<std::uint32_t>> checkedMask_;
         mutable std::vector<std::atomic<std::uint32_t>> freeMask_;
         mutable std::vector<std::atomic<float>> pointDistance_;  // NaN = not yet computed
+        double distanceLimit_{0.0};  // distanceBelow's limit: beyond it every edge is decided by the bound
     };
 }  // namespace flexroute
 

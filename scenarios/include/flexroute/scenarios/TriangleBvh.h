@@ -37,6 +37,11 @@ namespace flexroute
         /** \brief Nearest surface point to \e p. */
         TriangleHit closest(const Eigen::Vector3d &p) const;
 
+        /** \brief The exact distance from \e p to the surface when it is below \e limit, else
+            \e limit: min(d(p), limit). Faster than closest() for a small limit (subtrees farther than
+            the limit are never opened). */
+        double distanceBelow(const Eigen::Vector3d &p, double limit) const;
+
         /** \brief True when some triangle comes closer than \e radius to the segment [a, b] (exact
             segment–triangle distance: endpoints vs faces, segment vs edges, and crossing). */
         bool segmentWithin(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;
@@ -51,6 +56,9 @@ namespace flexroute
         std::size_t memoryBytes() const;
 
     private:
+        /** Nearest triangle among those closer than sqrt(limitSq) (triangle = -1 when none). */
+        TriangleHit closestWithin(const Eigen::Vector3d &p, double limitSq) const;
+
         struct Node
         {
             Eigen::AlignedBox3d box;
@@ -58,13 +66,20 @@ namespace flexroute
             std::uint32_t count{0};  // leaf: triangle count; inner: 0
         };
 
+        /** Build scratch: a triangle with its centroid, kept together so that the splits read
+            contiguous memory. */
+        struct BuildItem
+        {
+            Eigen::Vector3d centroid;
+            std::uint32_t triangle;
+        };
+
         std::size_t subtreeNodes(std::size_t triangles) const;
-        void build(std::size_t node, std::uint32_t *begin, std::uint32_t *end, const std::vector<Eigen::Vector3d> &centroids,
-                   const TriangleMesh &mesh, int parallelDepth);
+        void build(std::size_t node, BuildItem *begin, BuildItem *end, const TriangleMesh &mesh, int parallelDepth);
 
         std::vector<Node> nodes_;
         std::vector<Eigen::Vector3d> corners_;
-        std::uint32_t *orderBase_{nullptr};  // build scratch: triangle indices in leaf order
+        BuildItem *orderBase_{nullptr};  // build scratch: triangles in leaf order
     };
 
     /** \brief Exact distance between segment [p, q] and triangle (a, b, c). */

@@ -87,6 +87,9 @@ namespace flexroute
 
         /** \brief d(p): exact distance to the nearest obstacle (+inf without obstacles). */
         double distance(const Eigen::Vector3d &p) const;
+        /** \brief min(d(p), limit): d(p) exactly where it is below \e limit, else \e limit. Cheaper
+            than distance() for a small limit (mesh subtrees beyond it are never opened). */
+        double distanceBelow(const Eigen::Vector3d &p, double limit) const;
         /** \brief d(p) with the closest surface point, the outward normal there and the obstacle. */
         DistanceResult closest(const Eigen::Vector3d &p) const;
 
