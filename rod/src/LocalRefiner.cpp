@@ -17,6 +17,8 @@ namespace flexroute
         // Gravity mismatch of an archived state counts like this many scaled design units per unit of
         // gravity factor when looking for the nearest warm start.
         constexpr double kGravityDistanceWeight = 10.0;
+        // Relative margin of the bend constraint at full gravity, so that q* passes the strict test.
+        constexpr double kStrictBendMargin = 1e-6;
 
         void requireFinite(double value, const char *field, bool positive)
         {
@@ -60,6 +62,11 @@ namespace flexroute
         requireFinite(twistStep, "twistStep", true);
         requireFinite(ksSharpness, "ksSharpness", true);
         requireFinite(clearanceCap, "clearanceCap", true);
+        requireFinite(clearanceMargin, "clearanceMargin", false);
+        requireFinite(bendRadiusSlack, "bendRadiusSlack", false);
+        if (bendRadiusSlack >= 1.0)
+            throw InvalidArgument("LocalRefinerOptions: bendRadiusSlack must be < 1, got " +
+                                  formatNumber(bendRadiusSlack));
         if (lengthScaleLower < 0.5 || lengthScaleUpper > 2.0 || lengthScaleLower > lengthScaleUpper)
             throw InvalidArgument("LocalRefinerOptions: the length scale box [" + formatNumber(lengthScaleLower) + ", " +
                                   formatNumber(lengthScaleUpper) + "] must be ordered and inside [0.5, 2]");
@@ -149,16 +156,42 @@ namespace flexroute
         return m - std::log(sum) / options_.ksSharpness;
     }
 
-    Eigen::VectorXd LocalRefiner::constraintValues(const RodResults &results) const
+    Eigen::VectorXd LocalRefiner::constraintValues(const RodResults &results, double gravityFactor) const
     {
         const double radius = rod_.radius() * kMillimetresPerMetre;
+        // At full gravity ask a hair more than r_min: Ipopt may end 1e-8 outside its constraints.
+        const double slack = gravityFactor < 1.0 ? options_.bendRadiusSlack : -kStrictBendMargin;
+        const double bendLimit = options_.minBendRadius * (1.0 - slack);
         std::vector<double> bend, clearance;
         for (const NodeResult &node : results.nodes)
         {
-            bend.push_back(1.0 - options_.minBendRadius * node.curvature);
-            clearance.push_back(std::min(node.clearance / radius, options_.clearanceCap));
+            bend.push_back(1.0 - bendLimit * node.curvature);
+            clearance.push_back(std::min((node.clearance - options_.clearanceMargin) / radius, options_.clearanceCap));
         }
-        return Eigen::Vector2d(aggregate(bend), aggregate(clearance));
+        if (options_.aggregateConstraints)
+            return Eigen::Vector2d(aggregate(bend), aggregate(clearance));
+        Eigen::VectorXd values(static_cast<int>(bend.size() + clearance.size()));
+        for (std::size_t i = 0; i < bend.size(); ++i)
+        {
+            values[static_cast<int>(i)] = bend[i];
+            values[static_cast<int>(bend.size() + i)] = clearance[i];
+        }
+        return values;
+    }
+
+    int LocalRefiner::constraintCount() const
+    {
+        return options_.aggregateConstraints ? 2 : 2 * rod_.nodeCount();
+    }
+
+    double LocalRefiner::violationOf(const Eigen::VectorXd &constraints)
+    {
+        // The worst node, not the sum: a sum rewards lifting many nodes off an obstacle while a few
+        // dig deeper (e.g. a compressed cable buckling into an arch that still touches).
+        double violation = 0.0;
+        for (int j = 0; j < constraints.size(); ++j)
+            violation = std::max(violation, -constraints[j]);  // −inf (failed solve) gives +inf
+        return violation;
     }
 
     double LocalRefiner::objectiveValue(const Evaluation &evaluation, bool constrained) const
@@ -219,14 +252,14 @@ namespace flexroute
         if (!evaluation.converged)
         {
             ++failedSolves_;
-            evaluation.constraints = Eigen::Vector2d::Constant(-infinity);
+            evaluation.constraints = Eigen::VectorXd::Constant(constraintCount(), -infinity);
             return;
         }
         archive(x, gravityFactor);
         evaluation.state = rod_.state();
         evaluation.results = rod_.results();
         evaluation.parts = objectiveParts(evaluation.results);
-        evaluation.constraints = constraintValues(evaluation.results);
+        evaluation.constraints = constraintValues(evaluation.results, gravityFactor);
     }
 
     const LocalRefiner::Evaluation &LocalRefiner::evaluate(const Eigen::VectorXd &x, double gravityFactor)
@@ -259,6 +292,21 @@ namespace flexroute
         return c;
     }
 
+    Eigen::VectorXd LocalRefiner::betterStart(const Eigen::VectorXd &previous, const Eigen::VectorXd &initial,
+                                              double gravityFactor, bool constrained)
+    {
+        if (previous == initial)
+            return previous;
+        const Evaluation &a = evaluate(initial, gravityFactor);
+        const double violationInitial = violationOf(a.constraints);
+        const double fInitial = objectiveValue(a, constrained);
+        const Evaluation &b = evaluate(previous, gravityFactor);
+        const double violationPrevious = violationOf(b.constraints);
+        const bool initialWins = violationInitial != violationPrevious ? violationInitial < violationPrevious
+                                                                        : fInitial < objectiveValue(b, constrained);
+        return initialWins ? initial : previous;
+    }
+
     RefinementResult LocalRefiner::refine(Minimizer &minimizer, const RefinementWeights &weights)
     {
         weights.validate();
@@ -285,6 +333,10 @@ namespace flexroute
         for (int stage = 1; stage <= options_.gravityStages; ++stage)
         {
             const double factor = static_cast<double>(stage) / options_.gravityStages;
+            // Nelder–Mead ranks feasibility-first and needs a good vertex to start from; Ipopt copes
+            // with an infeasible start itself (and restarting it from x0 measured worse on three-tori).
+            if (!constrained)
+                x = betterStart(x, x0, factor, constrained);
             MinimizationProblem problem;
             problem.bounds = box;
             problem.start = x;
@@ -294,11 +346,15 @@ namespace flexroute
             };
             if (constrained)
             {
-                problem.constraintCount = 2;
+                problem.constraintCount = constraintCount();
                 problem.constraints = [this, factor](const Eigen::VectorXd &point) {
                     return evaluate(point, factor).constraints;
                 };
             }
+            else
+                problem.violation = [this, factor](const Eigen::VectorXd &point) {
+                    return violationOf(evaluate(point, factor).constraints);
+                };
             RefinementStage record{factor, minimizer.minimize(problem)};
             if (std::isfinite(record.minimizer.f))
                 x = record.minimizer.x;

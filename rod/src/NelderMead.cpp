@@ -39,7 +39,21 @@ namespace flexroute
             Eigen::VectorXd z;  // scaled, inside the scaled box
             Eigen::VectorXd x;  // the evaluated point
             double f{infinity};
+            double violation{infinity};  // 0 when feasible (always 0 without a violation function)
         };
+
+        /** Feasibility-first order: a smaller violation wins; f decides among equal violations. */
+        bool better(const Vertex &a, const Vertex &b)
+        {
+            if (a.violation != b.violation)
+                return a.violation < b.violation;
+            return a.f < b.f;
+        }
+
+        void sortSimplex(std::vector<Vertex> &simplex)
+        {
+            std::stable_sort(simplex.begin(), simplex.end(), better);
+        }
 
         struct BudgetExhausted
         {
@@ -83,7 +97,9 @@ namespace flexroute
                 result.termination = termination;
                 result.message = std::string("nelder-mead: ") + toString(termination) + " after " +
                                  std::to_string(evaluations_) + " evaluations, " + std::to_string(iterations_) +
-                                 " iterations";
+                                 " iterations" + (stalledRuns_ > 0 ? " (" + std::to_string(stalledRuns_) +
+                                 " run(s) stopped on the stall rule)" : "") +
+                                 (best_.violation > 0.0 ? ", best point infeasible" : "");
                 return result;
             }
 
@@ -98,7 +114,9 @@ namespace flexroute
                 const double f = problem_.objective(v.x);
                 ++evaluations_;
                 v.f = std::isfinite(f) ? f : infinity;  // failed evaluations (inf, NaN) are +inf
-                if (v.f < best_.f)
+                const double violation = problem_.violation ? problem_.violation(v.x) : 0.0;
+                v.violation = std::isfinite(v.f) && violation >= 0.0 && std::isfinite(violation) ? violation : infinity;
+                if (better(v, best_))
                     best_ = v;
                 return v;
             }
@@ -118,8 +136,7 @@ namespace flexroute
                         z[i] = (zUpper_[i] - z[i] >= z[i] - zLower_[i]) ? zUpper_[i] : zLower_[i];
                     simplex.push_back(evaluate(z));
                 }
-                std::stable_sort(simplex.begin(), simplex.end(),
-                                 [](const Vertex &a, const Vertex &b) { return a.f < b.f; });
+                sortSimplex(simplex);
                 return simplex;
             }
 
@@ -128,8 +145,7 @@ namespace flexroute
             static void replaceWorst(std::vector<Vertex> &simplex, Vertex v)
             {
                 simplex.pop_back();
-                const auto at = std::upper_bound(simplex.begin(), simplex.end(), v.f,
-                                                 [](double f, const Vertex &u) { return f < u.f; });
+                const auto at = std::upper_bound(simplex.begin(), simplex.end(), v, better);
                 simplex.insert(at, std::move(v));
             }
 
@@ -138,18 +154,43 @@ namespace flexroute
                 double size = 0.0;
                 for (const Vertex &v : simplex)
                     size = std::max(size, (v.z - simplex.front().z).lpNorm<Eigen::Infinity>());
-                const double spread = simplex.back().f - simplex.front().f;
+                const Vertex &best = simplex.front();
+                const Vertex &worst = simplex.back();
+                const double tolerance = options_.fTolerance;
                 return size <= options_.xTolerance &&
-                       spread <= options_.fTolerance * (1.0 + std::abs(simplex.front().f));
+                       worst.violation - best.violation <= tolerance * (1.0 + best.violation) &&
+                       worst.f - best.f <= tolerance * (1.0 + std::abs(best.f));
+            }
+
+            /** True when \e now improves on \e before by more than the value tolerance. */
+            bool improved(const Vertex &now, const Vertex &before) const
+            {
+                if (now.violation != before.violation)
+                    return now.violation < before.violation;
+                return now.f < before.f - options_.fTolerance * (1.0 + std::abs(before.f));
             }
 
             Termination simplexRun(const Vertex &start)
             {
                 std::vector<Vertex> simplex = initialSimplex(start);
+                Vertex reference = simplex.front();
+                int sinceImprovement = 0;
                 while (!converged(simplex))
                 {
+                    if (options_.stallIterations > 0 && sinceImprovement >= options_.stallIterations)
+                    {
+                        ++stalledRuns_;
+                        break;
+                    }
                     ++iterations_;
                     iterate(simplex);
+                    if (improved(simplex.front(), reference))
+                    {
+                        reference = simplex.front();
+                        sinceImprovement = 0;
+                    }
+                    else
+                        ++sinceImprovement;
                 }
                 return Termination::Converged;
             }
@@ -160,29 +201,29 @@ namespace flexroute
                 for (int i = 0; i < n_; ++i)
                     centroid += simplex[i].z;
                 centroid /= n_;
-                const Vertex &worst = simplex.back();
-                const double fBest = simplex.front().f;
-                const double fSecondWorst = simplex[n_ - 1].f;
+                const Vertex worst = simplex.back();
+                const Vertex best = simplex.front();
+                const Vertex secondWorst = simplex[n_ - 1];
                 const Coefficients &c = coefficients_;
 
                 Vertex reflected = evaluate(centroid + c.reflection * (centroid - worst.z));
-                if (fBest <= reflected.f && reflected.f < fSecondWorst)
+                if (!better(reflected, best) && better(reflected, secondWorst))
                     return replaceWorst(simplex, std::move(reflected));
-                if (reflected.f < fBest)
+                if (better(reflected, best))
                 {
                     Vertex expanded = evaluate(centroid + c.reflection * c.expansion * (centroid - worst.z));
-                    return replaceWorst(simplex, expanded.f < reflected.f ? std::move(expanded) : std::move(reflected));
+                    return replaceWorst(simplex, better(expanded, reflected) ? std::move(expanded) : std::move(reflected));
                 }
-                if (reflected.f < worst.f)
+                if (better(reflected, worst))
                 {
                     Vertex outside = evaluate(centroid + c.contraction * (reflected.z - centroid));
-                    if (outside.f <= reflected.f)
+                    if (!better(reflected, outside))
                         return replaceWorst(simplex, std::move(outside));
                 }
                 else
                 {
                     Vertex inside = evaluate(centroid + c.contraction * (worst.z - centroid));
-                    if (inside.f < worst.f)
+                    if (better(inside, worst))
                         return replaceWorst(simplex, std::move(inside));
                 }
                 shrink(simplex);
@@ -193,8 +234,7 @@ namespace flexroute
                 const Eigen::VectorXd anchor = simplex.front().z;
                 for (int i = 1; i <= n_; ++i)
                     simplex[i] = evaluate(anchor + coefficients_.shrink * (simplex[i].z - anchor));
-                std::stable_sort(simplex.begin(), simplex.end(),
-                                 [](const Vertex &a, const Vertex &b) { return a.f < b.f; });
+                sortSimplex(simplex);
             }
 
             const MinimizationProblem &problem_;
@@ -206,6 +246,7 @@ namespace flexroute
             Vertex best_;
             int evaluations_{0};
             int iterations_{0};
+            int stalledRuns_{0};
         };
     }  // namespace
 
@@ -223,6 +264,9 @@ namespace flexroute
         if (maxEvaluations < 1)
             throw InvalidArgument("NelderMeadOptions: maxEvaluations must be >= 1, got " +
                                   std::to_string(maxEvaluations));
+        if (stallIterations < 0)
+            throw InvalidArgument("NelderMeadOptions: stallIterations must be >= 0, got " +
+                                  std::to_string(stallIterations));
     }
 
     NelderMead::NelderMead(NelderMeadOptions options) : options_(options) { options_.validate(); }

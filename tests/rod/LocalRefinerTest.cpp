@@ -123,7 +123,9 @@ namespace flexroute
         const RefinementResult result = refiner.refine(minimizer, RefinementWeights{1.0, 1.0, 1.0});
         expectRefined(result);
         EXPECT_EQ(result.optimizer, "nelder-mead");
-        EXPECT_LE(result.innerSolves, result.evaluations + 2);  // q, one solve per new point, q* at full g
+        // q, one solve per new point, q* at full g, and for each later gravity stage the comparison
+        // of the previous optimum with the start design (at most two solves outside the optimiser).
+        EXPECT_LE(result.innerSolves, result.evaluations + 2 + 2 * (options.gravityStages - 1));
         EXPECT_LT(result.after.f, result.before.f);
         // The rod is left in q(x*).
         EXPECT_DOUBLE_EQ(setup.rod.lengthScale(), result.after.x[0]);
@@ -155,8 +157,11 @@ namespace flexroute
         const RefinementResult result = refiner.refine(minimizer, RefinementWeights{1.0, 1.0, 1.0});
         expectRefined(result);
         EXPECT_EQ(result.optimizer, "ipopt");
-        ASSERT_EQ(result.stages.back().minimizer.g.size(), 2);
-        EXPECT_GE(result.stages.back().minimizer.g[1], -1e-6);  // KS clearance constraint holds
+        // One bend and one clearance constraint per node (41 nodes); every clearance one holds.
+        const Eigen::VectorXd &g = result.stages.back().minimizer.g;
+        ASSERT_EQ(g.size(), 2 * 41);
+        EXPECT_GE(g.tail(41).minCoeff(), -1e-6);
+        EXPECT_NEAR(g.tail(41).minCoeff() * kRadius, std::min(10.0 * kRadius, result.after.minClearance), 1e-9);
     }
 
     TEST(LocalRefinerTest, IpoptDerivativeTestPassesOnTheRefinementObjective)
@@ -168,6 +173,7 @@ namespace flexroute
         HoseOverBox setup;
         LocalRefinerOptions options;
         options.gravityStages = 1;
+        options.aggregateConstraints = true;
         const auto smoothCost = [](const Eigen::Vector3d &p) {
             const double d = boxBelow().query(p).distance - kRadius;
             return 1.0 / (1.0 + d * d);
@@ -182,6 +188,34 @@ namespace flexroute
         IpoptMinimizer minimizer(ip);
         const RefinementResult result = refiner.refine(minimizer, RefinementWeights{1.0, 1.0, 1.0});
         ASSERT_EQ(result.stages.size(), 1u);
+        EXPECT_EQ(result.stages[0].minimizer.derivativeTestErrors, 0) << result.stages[0].minimizer.message;
+    }
+
+    TEST(LocalRefinerTest, IpoptDerivativeTestPassesOnTheNodeConstraintsOfAClearHose)
+    {
+        // One bend and one clearance constraint per node: smooth wherever no node is in contact (the
+        // contact penalty bends the node clearances sharply, see docs/refinement.md). At λ = 0.955
+        // the tensioned hose hangs clear of the box; the checker compares f and all 82 constraints.
+        HoseOverBox setup;
+        setup.rod.setLengthScale(0.955);
+        LocalRefinerOptions options;
+        options.gravityStages = 1;
+        options.minBendRadius = 100.0;
+        options.clearanceMargin = 0.25;
+        LocalRefiner refiner(setup.rod, clearanceCost, options);
+        IpoptOptions ip;
+        ip.finiteDifferenceStep = 1e-4;
+        ip.derivativeTest = true;
+        ip.derivativeTestPerturbation = 1e-6;
+        ip.derivativeTestTolerance = 1e-3;
+        ip.maxIterations = 0;
+        IpoptMinimizer minimizer(ip);
+        const RefinementResult result = refiner.refine(minimizer, RefinementWeights{1.0, 1.0, 1.0});
+        ASSERT_TRUE(result.before.converged);
+        EXPECT_GT(result.before.minClearance, options.clearanceMargin);
+        EXPECT_EQ(result.before.contactEnergy, 0.0);
+        ASSERT_EQ(result.stages.size(), 1u);
+        EXPECT_EQ(result.stages[0].minimizer.g.size(), 2 * 41);
         EXPECT_EQ(result.stages[0].minimizer.derivativeTestErrors, 0) << result.stages[0].minimizer.message;
     }
 
@@ -262,6 +296,12 @@ namespace flexroute
         EXPECT_THROW(LocalRefiner(setup.rod, clearanceCost, options), InvalidArgument);
         options = LocalRefinerOptions{};
         options.gravityStages = 0;
+        EXPECT_THROW(LocalRefiner(setup.rod, clearanceCost, options), InvalidArgument);
+        options = LocalRefinerOptions{};
+        options.clearanceMargin = -0.1;
+        EXPECT_THROW(LocalRefiner(setup.rod, clearanceCost, options), InvalidArgument);
+        options = LocalRefinerOptions{};
+        options.bendRadiusSlack = 1.0;
         EXPECT_THROW(LocalRefiner(setup.rod, clearanceCost, options), InvalidArgument);
         LocalRefiner refiner(setup.rod, clearanceCost);
         NelderMead minimizer;

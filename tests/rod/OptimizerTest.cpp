@@ -1,8 +1,10 @@
 // Outer optimisers of the local refinement (paper §4.3): NelderMead and IpoptMinimizer on problems
 // with closed-form minima.
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
 
 #include <gtest/gtest.h>
 
@@ -154,6 +156,53 @@ namespace flexroute
         EXPECT_EQ(calls, 37);
         EXPECT_EQ(result.evaluations, 37);
         EXPECT_LT(result.f, rosenbrock(problem.start));
+    }
+
+    TEST(NelderMeadTest, FeasibilityFirstRankingEndsOnTheConstrainedMinimum)
+    {
+        // minimise x over [−1, 1] subject to x >= 0.3: the unconstrained minimum is the bound −1, the
+        // constrained one 0.3. The start −0.8 is infeasible; f alone would keep it (f is lower there).
+        MinimizationProblem problem;
+        problem.objective = [](const Eigen::VectorXd &x) { return x[0]; };
+        problem.bounds = box(1, -1.0, 1.0, 0.5);
+        problem.start = Eigen::VectorXd::Constant(1, -0.8);
+        NelderMeadOptions options;
+        options.xTolerance = 1e-9;
+        options.fTolerance = 1e-12;
+        const MinimizerResult unconstrained = NelderMead(options).minimize(problem);
+        EXPECT_NEAR(unconstrained.x[0], -1.0, 1e-9);
+        problem.violation = [](const Eigen::VectorXd &x) { return std::max(0.0, 0.3 - x[0]); };
+        const MinimizerResult result = NelderMead(options).minimize(problem);
+        EXPECT_EQ(result.termination, Termination::Converged) << result.message;
+        EXPECT_GE(result.x[0], 0.3);  // the best point is feasible ...
+        EXPECT_NEAR(result.x[0], 0.3, 1e-8);  // ... and on the constraint
+        EXPECT_EQ(result.message.find("infeasible"), std::string::npos);
+        // A violation that can never be zero: the least-violating point (the upper bound) wins.
+        problem.violation = [](const Eigen::VectorXd &x) { return 2.0 - x[0]; };
+        const MinimizerResult least = NelderMead(options).minimize(problem);
+        EXPECT_NEAR(least.x[0], 1.0, 1e-9);
+        EXPECT_NE(least.message.find("infeasible"), std::string::npos);
+    }
+
+    TEST(NelderMeadTest, StallRuleStopsAFlatObjective)
+    {
+        // f is constant: no vertex ever improves, so every iteration is a reflection, an inside
+        // contraction and a shrink of n = 2 vertices (4 evaluations); with xTolerance 0 only the stall
+        // rule ends a run. Two runs of 5 iterations: 1 + 2 + 5·4 and 2 + 5·4 evaluations.
+        MinimizationProblem problem;
+        problem.objective = [](const Eigen::VectorXd &) { return 1.0; };
+        problem.bounds = box(2, -5.0, 5.0);
+        problem.start = Eigen::Vector2d(0.0, 0.0);
+        NelderMeadOptions options;
+        options.xTolerance = 0.0;
+        options.stallIterations = 5;
+        const MinimizerResult result = NelderMead(options).minimize(problem);
+        EXPECT_EQ(result.termination, Termination::Converged) << result.message;
+        EXPECT_EQ(result.iterations, 10);
+        EXPECT_EQ(result.evaluations, 45);
+        EXPECT_NE(result.message.find("stall"), std::string::npos);
+        options.stallIterations = -1;
+        EXPECT_THROW(NelderMead{options}, InvalidArgument);
     }
 
     TEST(NelderMeadTest, IsDeterministic)

@@ -27,13 +27,17 @@ namespace flexroute
         bool keepAcceptableStart{true};
         /** \brief Largest spacing of the reported refined samples [mm] (route.json asks for <= 1 mm). */
         double sampleSpacing{1.0};
-        /** \brief Refiner settings; minBendRadius is overwritten with the component's r_min. The loop
+        /** \brief Refiner settings; minBendRadius is overwritten with the component's r_min. The
+            refiner asks for the strict bend limit at full gravity, so that a refined q* is `feasible`
+            by the strict test, with bendRadiusSlack 1e-3 in the intermediate gravity stages, and for a 0.25 mm clearance margin at the rod nodes
+            (clearanceMargin), which covers the chords between nodes. The loop
             narrows the λ box to [0.99, 1.05]: a component cut more than 1 % short of its route is
             stretched far beyond what a hose or cable takes (the rod caps EA, so the model would
             allow it cheaply), and deep trial penetrations make the inner solves slow. */
         LocalRefinerOptions refiner;
-        /** \brief Nelder–Mead settings (per gravity stage). */
-        NelderMeadOptions nelderMead{1.0, 1e-3, 1e-6, 150, true, true};
+        /** \brief Nelder–Mead settings (per gravity stage): at most 100 evaluations, and a run stops
+            after 8 iterations without improvement of its best vertex (NelderMeadOptions::stallIterations). */
+        NelderMeadOptions nelderMead{1.0, 1e-3, 1e-6, 100, true, true, 8};
         /** \brief Ipopt settings (per gravity stage). */
         IpoptOptions ipopt;
 
@@ -41,6 +45,8 @@ namespace flexroute
         {
             refiner.lengthScaleLower = 0.99;
             refiner.lengthScaleUpper = 1.05;
+            refiner.clearanceMargin = 0.25;
+            refiner.bendRadiusSlack = 1e-3;
             ipopt.finiteDifferenceStep = 1e-4;
             ipopt.tolerance = 1e-5;
             ipopt.acceptableTolerance = 1e-3;

@@ -38,8 +38,23 @@ namespace flexroute
         double twistLimit{3.14159265358979323846};  ///< twists in [−limit, limit] [rad]
         double twistStep{0.78539816339744830962};   ///< scale of a twist (π/4)
         int gravityStages{3};            ///< gravity g·k/K for k = 1..K, one optimiser run each (§4.3)
+        /** Clearance the constraints ask for at the rod nodes [mm]: c_i >= margin. The deformed
+            centre-line between two nodes can come closer to a convex obstacle than its ends (by about
+            h² / 8R for element length h and curvature radius R of the surface), and reported samples
+            are judged there too. */
+        double clearanceMargin{0.0};
+        /** Relative slack of the bend constraint in the intermediate gravity stages (g·k/K, k < K):
+            r_i >= r_min (1 − slack) there, r_i >= r_min at full gravity. A route whose arcs lie
+            exactly at r_min can bend slightly tighter than r_min under part of its weight although
+            its fully loaded shape is within the limit; the ramp only has to steer towards it. */
+        double bendRadiusSlack{0.0};
+        /** Aggregate the node constraints into two KS functions (bend, clearance) instead of one
+            constraint per node and requirement. KS is a lower bound of the minimum by up to
+            log(N) / ρ, so it is conservative: on a route with many nodes at r_min the bend KS is
+            negative although every node satisfies the limit (see docs/refinement.md). */
+        bool aggregateConstraints{false};
         double ksSharpness{100.0};       ///< ρ of the KS aggregate −(1/ρ) log Σ exp(−ρ v_i) (v normalised)
-        double clearanceCap{10.0};       ///< normalised clearances above this count as this (KS only)
+        double clearanceCap{10.0};       ///< normalised clearances above this count as this
         int archiveSize{64};             ///< converged states kept for warm starts
         SolverOptions solver;            ///< inner equilibrium solves
 
@@ -53,13 +68,20 @@ namespace flexroute
 
         Objective (Eq. 23), on the deformed centre-line with node cells ds_i (half the neighbouring
         chords): f = w_L Σ ds_i + w_φ Σ φ(p_i) ds_i + w_r Σ min(0, r_i − r_min)² ds_i.
-        With a Minimizer that supports constraints (Ipopt) the last term is dropped and the bend and
-        clearance requirements become two smooth constraints (KS aggregates over the nodes)
-        KS_i(1 − r_min κ_i) >= 0 and KS_i(clearance_i / radius) >= 0.
+        The requirements are, per node i, 1 − r_min (1 − slack) κ_i >= 0 (bend; slack only below full
+        gravity) and
+        min((c_i − margin) / radius, cap) >= 0 (clearance c_i of the deformed configuration), or their
+        two KS aggregates (LocalRefinerOptions::aggregateConstraints).
+        With a Minimizer that supports constraints (Ipopt) the bend term of f is dropped and the
+        requirements are constraints. Otherwise (Nelder–Mead) f keeps the bend term and the problem
+        carries the violation v = Σ max(0, −g) of the same requirements, by which Nelder–Mead ranks
+        points feasibility-first: Eq. 23 has no contact term, and without this a design in contact
+        could beat every collision-free one.
 
         Gravity is ramped: the optimiser runs once per stage with gravity g·k/K, each stage starting
-        from the previous optimum; the last stage is at full g. Every inner solve is warm-started from
-        the archived converged state nearest in (scaled x, gravity); a solve that does not converge
+        from the previous optimum (Ipopt) or, for Nelder–Mead, from the previous optimum or the start
+        design, whichever is better at this stage's gravity (smaller violation first, then smaller f);
+        the last stage is at full g. Every inner solve is warm-started from the archived converged state nearest in (scaled x, gravity); a solve that does not converge
         costs +inf (and violates the constraints). The rod is left in the state of q(x*) with full
         gravity and the design x*. Deterministic; not thread-safe (it drives the rod it holds). */
     class LocalRefiner
@@ -117,7 +139,11 @@ namespace flexroute
         void solveAt(const Eigen::VectorXd &x, double gravityFactor, Evaluation &evaluation);
         void archive(const Eigen::VectorXd &x, double gravityFactor);
         const ArchivedState *nearest(const Eigen::VectorXd &z, double gravityFactor) const;
-        Eigen::VectorXd constraintValues(const RodResults &results) const;
+        Eigen::VectorXd constraintValues(const RodResults &results, double gravityFactor) const;
+        int constraintCount() const;
+        Eigen::VectorXd betterStart(const Eigen::VectorXd &previous, const Eigen::VectorXd &initial,
+                                    double gravityFactor, bool constrained);
+        static double violationOf(const Eigen::VectorXd &constraints);
         double objectiveValue(const Evaluation &evaluation, bool constrained) const;
         BoxBounds bounds() const;
         void applyDesign(const Eigen::VectorXd &x);

@@ -16,6 +16,9 @@ namespace flexroute
         mark a failed evaluation). They should be smooth: aggregate many minima with KS first. */
     using ConstraintFunction = std::function<Eigen::VectorXd(const Eigen::VectorXd &)>;
 
+    /** \brief A measure of constraint violation v(x) >= 0 (0 = feasible; +inf or NaN = failed). */
+    using ViolationFunction = std::function<double(const Eigen::VectorXd &)>;
+
     /** \brief minimise f(x) subject to lower <= x <= upper and, for optimisers that support it, g(x) >= 0. */
     struct MinimizationProblem
     {
@@ -24,6 +27,10 @@ namespace flexroute
         Eigen::VectorXd start;             ///< starting point (projected into the box)
         int constraintCount{0};            ///< number of components of g
         ConstraintFunction constraints;    ///< required when constraintCount > 0
+        /** Optional, for optimisers that rank points feasibility-first (NelderMead): any point with
+            v = 0 beats any point with v > 0, a smaller v beats a larger one, and f decides among
+            points of equal v (Deb 2000). Empty: every point counts as feasible. */
+        ViolationFunction violation;
 
         /** \brief \throws InvalidArgument if the objective is missing, the start does not match the
             bounds or is not finite, constraintCount < 0, or constraints are announced but missing. */

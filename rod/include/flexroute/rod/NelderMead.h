@@ -14,6 +14,9 @@ namespace flexroute
         int maxEvaluations{2000};      ///< objective evaluations over both runs
         bool adaptive{true};           ///< Gao & Han (2012) coefficients for n >= 2, else Lagarias et al.
         bool restart{true};            ///< restart once from the best point after convergence
+        /** Third stop: a run ends when the best vertex has not improved (its violation did not fall
+            and f did not fall by more than fTolerance (1 + |f|)) for this many iterations; 0 = off. */
+        int stallIterations{0};
 
         /** \brief \throws InvalidArgument naming the first out-of-range field. */
         void validate() const;
@@ -25,8 +28,12 @@ namespace flexroute
 
         Works in scaled variables; every trial point is projected onto the box. An evaluation that
         returns +inf or NaN (a failed inner solve) counts as +inf, so such points are never accepted
-        over finite ones. Stops when both the simplex size and the spread of values are small, or the
-        evaluation budget runs out; then restarts once with a fresh simplex around the best point.
+        over finite ones. With MinimizationProblem::violation set, points are ordered feasibility-first
+        (a smaller violation wins, f decides among equal violations; Deb 2000) wherever the method
+        compares values; otherwise by f alone. A run stops when both the simplex size and the spread
+        of values (violations and f) are small, or when the best vertex has stalled for
+        stallIterations iterations (if > 0); then it restarts once with a fresh simplex around the
+        best point. The evaluation budget is a hard cap over both runs.
         Ties are broken by the Lagarias rules (a new point goes after the old ones of equal value), so
         the run is deterministic. */
     class NelderMead : public Minimizer
