@@ -20,6 +20,7 @@ option(FLEXROUTE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FlexrouteDependencies)
 include(FlexrouteTarget)
+include(FlexrouteSanitizers)
 
 add_subdirectory(statespace)
 add_subdirectory(scenarios)

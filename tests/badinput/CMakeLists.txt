@@ -1,0 +1,44 @@
+# The bad-input corpus (cases/, listed in manifest.tsv) is checked twice:
+#  - test_badinput (GoogleTest, ReaderBadInputTest.cpp): readScenario + World::build on every case,
+#    against the stage (reader / world / later) and message substring the manifest gives;
+#  - badinput.<case> (one ctest per line, when the flexroute CLI exists): `flexroute route <case>
+#    -o <fresh dir>` within 5 s, with the expected exit status, message substring, and no partial
+#    output (nothing at all for exit 2).
+set(FLEXROUTE_BADINPUT_MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/manifest.tsv)
+set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FLEXROUTE_BADINPUT_MANIFEST})
+
+add_executable(test_badinput ReaderBadInputTest.cpp)
+target_link_libraries(test_badinput PRIVATE flexroute::scenarios GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_badinput PRIVATE
+  FLEXROUTE_BADINPUT_DIR="${CMAKE_CURRENT_SOURCE_DIR}"
+  FLEXROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}"
+  FLEXROUTE_BINARY_DIR="${PROJECT_BINARY_DIR}")
+flexroute_compile_options(test_badinput)
+gtest_discover_tests(test_badinput DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+
+if(TARGET flexroute)
+  file(STRINGS ${FLEXROUTE_BADINPUT_MANIFEST} manifest_lines)
+  foreach(line IN LISTS manifest_lines)
+    if(line MATCHES "^#" OR line STREQUAL "")
+      continue()
+    endif()
+    string(REPLACE "\t" ";" fields "${line}")
+    list(LENGTH fields field_count)
+    if(NOT field_count EQUAL 4)
+      message(FATAL_ERROR "manifest.tsv: expected 4 tab-separated fields, got ${field_count}: ${line}")
+    endif()
+    list(GET fields 0 case_file)
+    list(GET fields 1 expected_exit)
+    list(GET fields 3 expected_message)
+    string(MAKE_C_IDENTIFIER "${case_file}" case_id)
+    add_test(NAME badinput.${case_file}
+      COMMAND ${CMAKE_COMMAND}
+        -DFLEXROUTE=$<TARGET_FILE:flexroute>
+        -DSCENARIO=${CMAKE_CURRENT_SOURCE_DIR}/cases/${case_file}
+        -DEXPECTED_EXIT=${expected_exit}
+        -DEXPECTED_MESSAGE=${expected_message}
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/${case_id}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBadInput.cmake)
+    set_tests_properties(badinput.${case_file} PROPERTIES TIMEOUT 30 LABELS badinput)
+  endforeach()
+endif()

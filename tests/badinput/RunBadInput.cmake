@@ -1,0 +1,49 @@
+# cmake -DFLEXROUTE=<exe> -DSCENARIO=<file> -DEXPECTED_EXIT=<n> -DEXPECTED_MESSAGE=<text> -DWORK_DIR=<dir> -P RunBadInput.cmake
+# Runs `flexroute route SCENARIO -o WORK_DIR/out` (5 s limit) in a fresh WORK_DIR and checks the exit
+# status, that the message contains EXPECTED_MESSAGE (stderr for exit 2, stdout + stderr otherwise),
+# that exit 2 leaves no output directory content at all, and that no run leaves a partial file.
+foreach(var FLEXROUTE SCENARIO EXPECTED_EXIT EXPECTED_MESSAGE WORK_DIR)
+  if(NOT DEFINED ${var})
+    message(FATAL_ERROR "RunBadInput.cmake: -D${var}= is required")
+  endif()
+endforeach()
+file(REMOVE_RECURSE ${WORK_DIR})
+file(MAKE_DIRECTORY ${WORK_DIR})
+set(out_dir ${WORK_DIR}/out)
+execute_process(
+  COMMAND ${FLEXROUTE} route ${SCENARIO} -o ${out_dir} --quiet
+  RESULT_VARIABLE status
+  OUTPUT_VARIABLE out
+  ERROR_VARIABLE err
+  TIMEOUT 5)
+set(problems "")
+if(NOT status STREQUAL EXPECTED_EXIT)
+  string(APPEND problems "exit status '${status}', expected ${EXPECTED_EXIT}\n")
+endif()
+if(EXPECTED_EXIT STREQUAL "2")
+  set(searched "${err}")
+else()
+  set(searched "${out}${err}")
+endif()
+string(FIND "${searched}" "${EXPECTED_MESSAGE}" at)
+if(at EQUAL -1)
+  string(APPEND problems "the message does not contain '${EXPECTED_MESSAGE}'\n")
+endif()
+file(GLOB_RECURSE written LIST_DIRECTORIES false RELATIVE ${WORK_DIR} ${WORK_DIR}/*)
+file(GLOB_RECURSE hidden LIST_DIRECTORIES false RELATIVE ${WORK_DIR} ${WORK_DIR}/.* ${WORK_DIR}/*/.*)
+list(APPEND written ${hidden})
+if(EXPECTED_EXIT STREQUAL "2" AND written)
+  string(APPEND problems "invalid input left files behind: ${written}\n")
+endif()
+foreach(file IN LISTS written)
+  if(file MATCHES "partial")
+    string(APPEND problems "partial output left behind: ${file}\n")
+  endif()
+endforeach()
+if(NOT EXPECTED_EXIT STREQUAL "2" AND status MATCHES "^[01]$" AND NOT EXISTS ${out_dir}/route.json)
+  string(APPEND problems "no route.json written for exit ${status}\n")
+endif()
+if(problems)
+  message(FATAL_ERROR "${SCENARIO}:\n${problems}--- stdout:\n${out}--- stderr:\n${err}")
+endif()
+message(STATUS "ok: exit ${status}, message contains '${EXPECTED_MESSAGE}'")

@@ -1,0 +1,2 @@
+- format: flexroute-scenario/1
+- name: bad

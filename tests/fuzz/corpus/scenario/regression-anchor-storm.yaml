@@ -1,0 +1,5 @@
+format:–˜—t_length: &&&&&&&&&&&&&direction: [1, 0, 0]}
+preforgoal:  "flexroute-scenario/1"
+name: "q"
+component: {radius: "5", min_bend_radius: 40, min_strš–˜—t_length: &&&&&&˜˜˜˜˜˜˜˜˜˜˜˜˜˜˜˜˜˜˜˜˜&&&&&&&direction: [1, 0, 0]}
+goal: {position: [1, 0, 0], direction: [1,0, 0]}
