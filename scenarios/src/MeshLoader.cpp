@@ -36,14 +36,43 @@ namespace flexroute
                 }
                 for (unsigned f = 0; f < mesh.mNumFaces; ++f)
                 {
+                    // Polygons are fanned here rather than by aiProcess_Triangulate: Debian's assimp 5.2
+                    // is built with its internal asserts, and its triangulation aborts the process on a
+                    // PLY/OFF file with one malformed face (found by tests/fuzz/mesh_loader_fuzzer).
                     const aiFace &face = mesh.mFaces[f];
-                    if (face.mNumIndices != 3)
+                    if (face.mNumIndices < 3)
                         continue;  // points and lines carry no surface
-                    out.triangles.push_back({base + face.mIndices[0], base + face.mIndices[1], base + face.mIndices[2]});
+                    bool indicesValid = true;
+                    for (unsigned k = 0; k < face.mNumIndices; ++k)
+                        indicesValid = indicesValid && face.mIndices[k] < mesh.mNumVertices;
+                    if (!indicesValid)
+                        continue;
+                    for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)
+                        out.triangles.push_back(
+                            {base + face.mIndices[0], base + face.mIndices[k], base + face.mIndices[k + 1]});
                 }
             }
             for (unsigned c = 0; c < node.mNumChildren; ++c)
                 appendNode(scene, *node.mChildren[c], transform, out);
+        }
+
+        /** True for a file that starts like a PLY but has no end_header line: assimp 5.2's PLY reader
+            never returns on one (found by tests/fuzz/mesh_loader_fuzzer), so it must not see it. */
+        bool isPlyWithoutEndHeader(const std::string &path)
+        {
+            std::ifstream in(path, std::ios::binary);
+            std::string line;
+            if (!std::getline(in, line) || line.compare(0, 3, "ply") != 0)
+                return false;
+            while (std::getline(in, line))
+            {
+                const std::size_t start = line.find_first_not_of(" \t");
+                const std::size_t end = start == std::string::npos ? start : start + 10;
+                if (start != std::string::npos && line.compare(start, 10, "end_header") == 0 &&
+                    (end >= line.size() || line.find_first_not_of(" \t\r", end) == std::string::npos))
+                    return false;
+            }
+            return true;
         }
     }  // namespace
 
@@ -98,8 +127,10 @@ namespace flexroute
 
     TriangleMesh MeshLoader::readWithAssimp(const std::string &path, const std::string &keyPath)
     {
+        if (isPlyWithoutEndHeader(path))
+            throw fileError(keyPath, "cannot load mesh file '" + path + "': its PLY header has no end_header line");
         Assimp::Importer importer;
-        const aiScene *scene = importer.ReadFile(path, aiProcess_Triangulate);
+        const aiScene *scene = importer.ReadFile(path, 0);
         if (scene == nullptr || scene->mRootNode == nullptr)
             throw fileError(keyPath, "cannot load mesh file '" + path + "': " + importer.GetErrorString());
         TriangleMesh mesh;
