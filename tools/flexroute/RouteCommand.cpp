@@ -54,6 +54,23 @@ namespace flexroute::cli
             return options;
         }
 
+        /** The router's own range checks, reported like every other scenario error (file, key, problem). */
+        void validateRoutingSettings(const Scenario &scenario)
+        {
+            try
+            {
+                RouterSettings::fromScenario(scenario).validate();
+            }
+            catch (const ScenarioError &)
+            {
+                throw;
+            }
+            catch (const InvalidArgument &error)
+            {
+                throw ScenarioError(scenario.sourceFile, "routing", error.what());
+            }
+        }
+
         /** Applies the command-line overrides; they take precedence over the file. */
         void applyOverrides(const po::variables_map &variables, Scenario &scenario)
         {
@@ -193,7 +210,7 @@ namespace flexroute::cli
             progress.stage("reading", path);
             scenario = readScenario(path);
             applyOverrides(*variables, scenario);
-            RouterSettings::fromScenario(scenario).validate();
+            validateRoutingSettings(scenario);
             world = World::build(scenario, WorldOptions{},
                                  [&](const std::string &stage, double done) { progress.fraction(stage, done); });
         }
@@ -206,8 +223,18 @@ namespace flexroute::cli
         progress.stage("world ready", std::to_string(world->triangleCount()) + " triangles, " +
                                           std::to_string(world->obstacleCount()) + " obstacles");
 
-        RoutingOutcome outcome = (*variables)["nominal-only"].as<bool>() ? routeNominal(scenario, world, progress)
-                                                                         : routeWithLoop(scenario, *world, progress);
+        RoutingOutcome outcome;
+        try
+        {
+            outcome = (*variables)["nominal-only"].as<bool>() ? routeNominal(scenario, world, progress)
+                                                              : routeWithLoop(scenario, *world, progress);
+        }
+        catch (const InvalidArgument &error)
+        {
+            // Settings that only the roadmap can judge (a grid too large to index, say) arrive here.
+            std::fprintf(stderr, "flexroute route: %s: routing: %s\n", scenario.sourceFile.c_str(), error.what());
+            return kInvalidInput;
+        }
         if (outcome.router.status == RouterStatus::Cancelled || interrupted.load())
         {
             std::fprintf(stderr, "flexroute route: interrupted; nothing written\n");
