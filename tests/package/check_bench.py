@@ -9,7 +9,7 @@ import sqlite3
 import subprocess
 import sys
 
-PLANNERS = ['RRTConnect', 'RRT', 'RRTstar', 'InformedRRTstar', 'PRM', 'PRMstar', 'BITstar', 'KPIECE1',
+PLANNERS = ['RRTConnect', 'RRT', 'RRTstar', 'InformedRRTstar', 'PRM', 'PRMstar', 'LazyPRMstar', 'BITstar', 'KPIECE1',
             'flexroute::GridRouter', 'flexroute::GridRouter[dijkstra]']
 # BIT* renames itself kBITstar (its k-nearest variant); Benchmark prefixes every name with geometric_.
 LOGGED = {p: 'geometric_' + ('kBITstar' if p == 'BITstar' else p) for p in PLANNERS}

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <utility>
 
+#include <ompl/util/Console.h>
+#include <ompl/util/Exception.h>
 #include <ompl/geometric/planners/informedtrees/BITstar.h>
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/prm/LazyPRMstar.h>
@@ -108,6 +110,29 @@ namespace flexroute
                                                 settings);
         }
 #endif
+
+        /** LazyPRM* of OMPL 1.5.2 throws ompl::Exception ("Could not find solution path") out of solve()
+            when its lazily checked candidate paths all fail. Benchmark's run thread then ends in
+            std::terminate (its progress thread is still joinable), killing the whole benchmark; a
+            failed search is reported as an aborted run instead. */
+        class LazyPRMstarWithoutThrow : public ompl::geometric::LazyPRMstar
+        {
+        public:
+            using ompl::geometric::LazyPRMstar::LazyPRMstar;
+
+            ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override
+            {
+                try
+                {
+                    return ompl::geometric::LazyPRMstar::solve(ptc);
+                }
+                catch (const ompl::Exception &error)
+                {
+                    OMPL_WARN("%s: %s", getName().c_str(), error.what());
+                    return ompl::base::PlannerStatus::ABORT;
+                }
+            }
+        };
     }  // namespace
 
     PlannerRegistry PlannerRegistry::withDefaults()
@@ -120,7 +145,7 @@ namespace flexroute
         registry.add("InformedRRTstar", samplingPlanner<og::InformedRRTstar>("InformedRRTstar", true, true));
         registry.add("PRM", samplingPlanner<og::PRM>("PRM", false, false));
         registry.add("PRMstar", samplingPlanner<og::PRMstar>("PRMstar", false, false));
-        registry.add("LazyPRMstar", samplingPlanner<og::LazyPRMstar>("LazyPRMstar", false, false));
+        registry.add("LazyPRMstar", samplingPlanner<LazyPRMstarWithoutThrow>("LazyPRMstar", false, false));
         registry.add("BITstar", samplingPlanner<og::BITstar>("BITstar", false, false));
         registry.add("KPIECE1", samplingPlanner<og::KPIECE1>("KPIECE1", true, true));
 #ifdef FLEXROUTE_HAVE_GRIDROUTER
@@ -148,8 +173,7 @@ namespace flexroute
     {
         std::vector<std::string> result;
         for (const std::string &name : names())
-            if (name != "LazyPRMstar")  // aborts the process on RouteStateSpace (docs/benchmarks.md)
-                result.push_back(name);
+            result.push_back(name);
         if (contains("flexroute::GridRouter"))
             result.push_back("flexroute::GridRouter[dijkstra]");
         return result;

@@ -41,8 +41,7 @@ namespace flexroute
         /** \brief The registered names, sorted. */
         std::vector<std::string> names() const;
 
-        /** \brief The recommended benchmark list: every registered name except LazyPRMstar (which aborts
-            the process on RouteStateSpace inside OMPL 1.5.2's Benchmark) plus GridRouter[dijkstra]. */
+        /** \brief The recommended benchmark list: every registered name plus GridRouter[dijkstra]. */
         std::vector<std::string> defaultSpecifications() const;
 
         bool contains(const std::string &name) const { return factories_.count(name) > 0; }
