@@ -1,6 +1,7 @@
 #include "flexroute/scenarios/TriangleBvh.h"
 
 #include <algorithm>
+#include <utility>
 #include <cmath>
 #include <limits>
 #include <map>
@@ -22,6 +23,26 @@ namespace flexroute
         }
     }  // namespace
 
+    namespace
+    {
+        /** The point of the three edges of (a, b, c) nearest to \e p: the answer for a degenerate triangle. */
+        Eigen::Vector3d closestPointOnEdges(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
+                                            const Eigen::Vector3d &c)
+        {
+            Eigen::Vector3d best = a;
+            for (const auto &[from, to] : {std::pair{a, b}, std::pair{b, c}, std::pair{c, a}})
+            {
+                const Eigen::Vector3d edge = to - from;
+                const double length2 = edge.squaredNorm();
+                const double s = length2 > 0.0 ? std::clamp((p - from).dot(edge) / length2, 0.0, 1.0) : 0.0;
+                const Eigen::Vector3d candidate = from + s * edge;
+                if ((candidate - p).squaredNorm() < (best - p).squaredNorm())
+                    best = candidate;
+            }
+            return best;
+        }
+    }  // namespace
+
     Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                                            const Eigen::Vector3d &c)
     {
@@ -35,17 +56,22 @@ namespace flexroute
             return b;
         const double vc = d1 * d4 - d3 * d2;
         if (vc <= 0.0 && d1 >= 0.0 && d3 <= 0.0)
-            return a + (d1 / (d1 - d3)) * ab;
+            return d1 - d3 > 0.0 ? Eigen::Vector3d(a + (d1 / (d1 - d3)) * ab) : a;
         const Eigen::Vector3d cp = p - c;
         const double d5 = ab.dot(cp), d6 = ac.dot(cp);
         if (d6 >= 0.0 && d5 <= d6)
             return c;
         const double vb = d5 * d2 - d1 * d6;
         if (vb <= 0.0 && d2 >= 0.0 && d6 <= 0.0)
-            return a + (d2 / (d2 - d6)) * ac;
+            return d2 - d6 > 0.0 ? Eigen::Vector3d(a + (d2 / (d2 - d6)) * ac) : a;
         const double va = d3 * d6 - d5 * d4;
         if (va <= 0.0 && (d4 - d3) >= 0.0 && (d5 - d6) >= 0.0)
-            return b + ((d4 - d3) / ((d4 - d3) + (d5 - d6))) * (c - b);
+        {
+            const double denominator = (d4 - d3) + (d5 - d6);
+            return denominator > 0.0 ? Eigen::Vector3d(b + ((d4 - d3) / denominator) * (c - b)) : b;
+        }
+        if (!(va + vb + vc > 0.0))
+            return closestPointOnEdges(p, a, b, c);  // a degenerate triangle that passed the region tests
         const double denom = 1.0 / (va + vb + vc);
         return a + ab * (vb * denom) + ac * (vc * denom);
     }

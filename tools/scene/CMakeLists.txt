@@ -3,7 +3,7 @@
 file(GLOB FLEXROUTE_SCENE_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 flexroute_library(scene
   SOURCES ${FLEXROUTE_SCENE_SOURCES}
-  PUBLIC_DEPS flexroute::statespace Eigen3::Eigen)
+  PUBLIC_DEPS flexroute::scenarios flexroute::statespace Eigen3::Eigen)
 
 add_executable(flexroute-make-scene ${CMAKE_CURRENT_SOURCE_DIR}/main.cpp)
 target_link_libraries(flexroute-make-scene PRIVATE flexroute::scene)

@@ -87,7 +87,8 @@ namespace flexroute
                                    const Eigen::Vector3d &b, const Eigen::Vector3d &c);
 
     /** \brief The point of triangle (a, b, c) nearest to \e p (Ericson, Real-Time Collision
-        Detection §5.1.5; exact in the Voronoi regions of vertices, edges and face). */
+        Detection §5.1.5; exact in the Voronoi regions of vertices, edges and face; degenerate
+        triangles fall back on their edges, so the answer is always finite for finite input). */
     Eigen::Vector3d closestPointOnTriangle(const Eigen::Vector3d &p, const Eigen::Vector3d &a, const Eigen::Vector3d &b,
                                            const Eigen::Vector3d &c);
 }  // namespace flexroute
