@@ -291,36 +291,39 @@ namespace flexroute
             return value;
         }
 
-        double readPositiveLength(const Context &context, const YAML::Node &node, const std::string &path)
+        double requirePositive(const Context &context, const YAML::Node &node, const std::string &path, double value)
         {
-            const double value = readLength(context, node, path);
             if (!(value > 0.0))
                 context.fail(path, "must be > 0, got " + formatNumber(value), node);
             return value;
+        }
+
+        double requireNonNegative(const Context &context, const YAML::Node &node, const std::string &path,
+                                  double value)
+        {
+            if (value < 0.0)
+                context.fail(path, "must be >= 0, got " + formatNumber(value), node);
+            return value;
+        }
+
+        double readPositiveLength(const Context &context, const YAML::Node &node, const std::string &path)
+        {
+            return requirePositive(context, node, path, readLength(context, node, path));
         }
 
         double readNonNegativeLength(const Context &context, const YAML::Node &node, const std::string &path)
         {
-            const double value = readLength(context, node, path);
-            if (value < 0.0)
-                context.fail(path, "must be >= 0, got " + formatNumber(value), node);
-            return value;
+            return requireNonNegative(context, node, path, readLength(context, node, path));
         }
 
         double readPositive(const Context &context, const YAML::Node &node, const std::string &path)
         {
-            const double value = readNumber(context, node, path);
-            if (!(value > 0.0))
-                context.fail(path, "must be > 0, got " + formatNumber(value), node);
-            return value;
+            return requirePositive(context, node, path, readNumber(context, node, path));
         }
 
         double readNonNegative(const Context &context, const YAML::Node &node, const std::string &path)
         {
-            const double value = readNumber(context, node, path);
-            if (value < 0.0)
-                context.fail(path, "must be >= 0, got " + formatNumber(value), node);
-            return value;
+            return requireNonNegative(context, node, path, readNumber(context, node, path));
         }
 
         int readInteger(const Context &context, const YAML::Node &node, const std::string &path, int minimum)
