@@ -13,6 +13,8 @@
 
 #include "flexroute/scenarios/ScenarioError.h"
 
+#include "OffReader.h"
+
 namespace flexroute
 {
     namespace
@@ -160,7 +162,9 @@ namespace flexroute
         if (!std::filesystem::is_regular_file(path, error))
             throw fileError(keyPath, "mesh file '" + path + "' does not exist or is not a regular file");
         const bool binaryStl = isBinaryStl(path);
-        TriangleMesh mesh = binaryStl ? readBinaryStl(path, keyPath) : readWithAssimp(path, keyPath);
+        TriangleMesh mesh = binaryStl               ? readBinaryStl(path, keyPath)
+                            : OffReader::isOff(path) ? OffReader::read(path, keyPath)
+                                                     : readWithAssimp(path, keyPath);
         if (!binaryStl)  // a binary STL's indices are in range by construction
             for (const auto &t : mesh.triangles)
                 for (std::uint32_t v : t)

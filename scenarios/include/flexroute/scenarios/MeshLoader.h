@@ -12,9 +12,10 @@ namespace flexroute
         other formats assimp knows.
 
         A binary STL is read directly (one pass over the file, no vertex welding), which is several
-        times faster than assimp's importer for the million-triangle scenes of an engine bay; every
-        other file goes through assimp with only aiProcess_Triangulate (polygons become fans;
-        points and lines are ignored), and the node hierarchy's transforms are applied (glTF
+        times faster than assimp's importer for the million-triangle scenes of an engine bay. OFF
+        files are read directly too (assimp 5.2's OFF importer reads past its buffers on truncated
+        files). Every other file goes through assimp without post-processing: polygons become fans
+        here, points and lines are ignored, and the node hierarchy's transforms are applied (glTF
         scenes place their meshes by nodes). Duplicate vertices are kept (harmless); zero-area
         triangles (|(b-a)×(c-a)| <= 1e-12 · longest edge², which includes repeated corners) are dropped. */
     class MeshLoader
@@ -22,7 +23,7 @@ namespace flexroute
     public:
         /** \brief The triangles of \e path in the file's own coordinates.
             \throws ScenarioError with key path \e keyPath + ".file" (and no file name: the caller
-            adds the scenario's) when the file is missing, unreadable, not understood by assimp, or
+            adds the scenario's) when the file is missing, unreadable, malformed, not understood by assimp, or
             holds no triangle of non-zero area. */
         static TriangleMesh readFile(const std::string &path, const std::string &keyPath);
 

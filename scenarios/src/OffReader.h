@@ -1,0 +1,32 @@
+#ifndef FLEXROUTE_SCENARIOS_SRC_OFFREADER_H
+#define FLEXROUTE_SCENARIOS_SRC_OFFREADER_H
+
+#include <string>
+
+#include "flexroute/scenarios/TriangleMesh.h"
+
+namespace flexroute
+{
+    /** \brief Reads Geomview OFF files (ASCII; the OFF, COFF, NOFF, CNOFF, STOFF headers, or no
+        header) without assimp: assimp 5.2's OFF importer reads past its buffers on truncated
+        files (found by tests/fuzz/mesh_loader_fuzzer).
+
+        Vertex lines contribute their first three numbers (normals, colours and texture
+        coordinates after them are ignored); faces with three or more corners become fans, faces
+        with fewer carry no surface and are skipped. '#' starts a comment. */
+    class OffReader
+    {
+    public:
+        /** \brief True when \e path's extension is ".off" (any case) or its first word is an OFF
+            header keyword. */
+        static bool isOff(const std::string &path);
+
+        /** \brief The triangles of the OFF file \e path.
+            \throws ScenarioError with key path \e keyPath + ".file" naming the line and what is
+            wrong: an unreadable file, 4OFF/nOFF/binary OFF, missing or impossible counts, a
+            truncated vertex or face list, a number that does not parse, a face index out of range. */
+        static TriangleMesh read(const std::string &path, const std::string &keyPath);
+    };
+}  // namespace flexroute
+
+#endif
