@@ -24,7 +24,14 @@ namespace flexroute
             return ScenarioError("", keyPath + ".file", problem);
         }
 
-        void appendNode(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &parent, TriangleMesh &out)
+        ScenarioError indexOutOfRange(const std::string &path, const std::string &keyPath)
+        {
+            return fileError(keyPath, "mesh file '" + path + "' has a face index out of range");
+        }
+
+        /** Appends the triangles of \e node and its children; \e path and \e keyPath name the file in errors. */
+        void appendNode(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &parent, TriangleMesh &out,
+                        const std::string &path, const std::string &keyPath)
         {
             const aiMatrix4x4 transform = parent * node.mTransformation;
             for (unsigned m = 0; m < node.mNumMeshes; ++m)
@@ -44,18 +51,16 @@ namespace flexroute
                     const aiFace &face = mesh.mFaces[f];
                     if (face.mNumIndices < 3)
                         continue;  // points and lines carry no surface
-                    bool indicesValid = true;
                     for (unsigned k = 0; k < face.mNumIndices; ++k)
-                        indicesValid = indicesValid && face.mIndices[k] < mesh.mNumVertices;
-                    if (!indicesValid)
-                        continue;
+                        if (face.mIndices[k] >= mesh.mNumVertices)
+                            throw indexOutOfRange(path, keyPath);
                     for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)
                         out.triangles.push_back(
                             {base + face.mIndices[0], base + face.mIndices[k], base + face.mIndices[k + 1]});
                 }
             }
             for (unsigned c = 0; c < node.mNumChildren; ++c)
-                appendNode(scene, *node.mChildren[c], transform, out);
+                appendNode(scene, *node.mChildren[c], transform, out, path, keyPath);
         }
 
         /** True for a file that starts like a PLY but has no end_header line: assimp 5.2's PLY reader
@@ -136,7 +141,7 @@ namespace flexroute
         if (scene == nullptr || scene->mRootNode == nullptr)
             throw fileError(keyPath, "cannot load mesh file '" + path + "': " + importer.GetErrorString());
         TriangleMesh mesh;
-        appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), mesh);
+        appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), mesh, path, keyPath);
         return mesh;
     }
 
@@ -161,15 +166,9 @@ namespace flexroute
         std::error_code error;
         if (!std::filesystem::is_regular_file(path, error))
             throw fileError(keyPath, "mesh file '" + path + "' does not exist or is not a regular file");
-        const bool binaryStl = isBinaryStl(path);
-        TriangleMesh mesh = binaryStl               ? readBinaryStl(path, keyPath)
+        TriangleMesh mesh = isBinaryStl(path)       ? readBinaryStl(path, keyPath)
                             : OffReader::isOff(path) ? OffReader::read(path, keyPath)
                                                      : readWithAssimp(path, keyPath);
-        if (!binaryStl)  // a binary STL's indices are in range by construction
-            for (const auto &t : mesh.triangles)
-                for (std::uint32_t v : t)
-                    if (v >= mesh.vertices.size())
-                        throw fileError(keyPath, "mesh file '" + path + "' has a face index out of range");
         dropDegenerateTriangles(mesh);
         if (mesh.triangles.empty())
             throw fileError(keyPath, "mesh file '" + path + "' holds no triangles");
