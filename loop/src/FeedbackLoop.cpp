@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 
@@ -37,7 +38,7 @@ namespace flexroute
         }
 
         /** Why refinement cannot run for this scenario ("" when it can). */
-        std::string refinementBlocker(const Scenario &scenario)
+        std::string refinementBlocker(const Scenario &scenario, const LoopOptions &options)
         {
             if (!scenario.refinement)
                 return "no refinement block: nominal route only";
@@ -45,7 +46,20 @@ namespace flexroute
                 return "refinement disabled (refinement.enabled: false): nominal route only";
             if (!scenario.component.material)
                 return "refinement needs component.material (bending stiffness, mass per length): nominal route only";
+            const std::size_t memory =
+                refinementMemoryEstimate(scenario.refinement->elements, options.refiner.archiveSize);
+            if (memory > options.refineMemoryLimit)
+                return "refinement.elements = " + std::to_string(scenario.refinement->elements) + " needs about " +
+                       std::to_string(memory >> 20) + " MiB, above the refinement memory cap of " +
+                       std::to_string(options.refineMemoryLimit >> 20) + " MiB: nominal route only";
             return "";
+        }
+
+        std::string secondsText(double seconds)
+        {
+            char text[32];
+            std::snprintf(text, sizeof text, "%g s", seconds);
+            return text;
         }
 
         std::vector<ProfilePoint> nominalProfile(const CenterLine &line, const World &world, double radius)
@@ -131,11 +145,14 @@ namespace flexroute
             int evaluations{0};
             int innerSolves{0};
             double seconds{0.0};
+            StopReason stop{StopReason::None};  ///< why the refiner stopped early (None: it finished)
+            int stages{0};                      ///< gravity stages the optimiser ran (the last one maybe cut)
         };
 
+        /** Refines \e route within \e timeLimit seconds (> 0), stopping early when \e cancel is raised. */
         Refinement refineRoute(const Route &route, const Scenario &scenario, const World &world,
                                const std::shared_ptr<const World> &worldRef, const LoopOptions &options,
-                               const LoopWeights &weights)
+                               const LoopWeights &weights, const std::atomic<bool> *cancel, double timeLimit)
         {
             const RefinementSettings &settings = *scenario.refinement;
             const Component &component = scenario.component;
@@ -147,13 +164,18 @@ namespace flexroute
 
             LocalRefinerOptions refinerOptions = options.refiner;
             refinerOptions.minBendRadius = component.minBendRadius;
+            refinerOptions.timeLimit = std::min(refinerOptions.timeLimit, timeLimit);
             LocalRefiner refiner(rod, [&world](const Eigen::Vector3d &p) { return world.clearanceCost(p); },
                                  refinerOptions);
             const std::unique_ptr<Minimizer> minimizer = makeMinimizer(settings.optimizer, options);
-            const RefinementResult result =
-                refiner.refine(*minimizer, RefinementWeights{weights.length, weights.clearance, weights.bend});
+            const RefinementResult result = refiner.refine(
+                *minimizer, RefinementWeights{weights.length, weights.clearance, weights.bend}, cancel);
 
             Refinement refinement;
+            refinement.stop = result.stopReason;
+            refinement.stages = static_cast<int>(result.stages.size());
+            if (result.stopReason == StopReason::Cancelled)
+                return refinement;  // nobody looks at a cancelled refinement
             refinement.before = shapeOf(result.before, world, component.radius, options.sampleSpacing);
             refinement.after = shapeOf(result.after, world, component.radius, options.sampleSpacing);
             refinement.nominal = nominalProfile(line, world, component.radius);
@@ -207,10 +229,11 @@ namespace flexroute
         }
 
         RouterResult route(const Scenario &scenario, const std::shared_ptr<const World> &worldRef,
-                           const LoopWeights &weights, const std::atomic<bool> *cancel)
+                           const LoopWeights &weights, int threads, const std::atomic<bool> *cancel)
         {
             RouterSettings settings = RouterSettings::fromScenario(scenario);
             settings.weights = RoutingWeights{weights.length, weights.clearance, weights.segments};
+            settings.threads = threads;
             NominalRouter router(makeWorldEnvironment(worldRef, scenario.component), scenario.start, scenario.goal,
                                  settings);
             return router.solve(cancel);
@@ -226,6 +249,7 @@ namespace flexroute
             case LoopStatus::NominalOnly: return "nominal_only";
             case LoopStatus::NoRoute: return "no_route";
             case LoopStatus::Cancelled: return "cancelled";
+            case LoopStatus::TimeLimit: return "time_limit";
         }
         return "unknown";
     }
@@ -249,7 +273,7 @@ namespace flexroute
         const Clock::time_point start = Clock::now();
         // Non-owning handle: the caller keeps the world alive for the duration of the call.
         const std::shared_ptr<const World> worldRef(std::shared_ptr<const World>(), &world);
-        const std::string blocker = refinementBlocker(scenario);
+        const std::string blocker = refinementBlocker(scenario, options);
         const double epsilon = scenario.refinement ? scenario.refinement->epsilon : 0.0;
         const int budget = scenario.refinement ? scenario.refinement->feedbackIterations : 0;
 
@@ -269,7 +293,7 @@ namespace flexroute
             record.weights = weights;
             report("route", iteration);
             const Clock::time_point routeStart = Clock::now();
-            RouterResult routed = route(scenario, worldRef, weights, cancel);
+            RouterResult routed = route(scenario, worldRef, weights, options.threads, cancel);
             record.routeSeconds = secondsSince(routeStart);
             result.timings.route += record.routeSeconds;
             record.routerStatus = routed.status;
@@ -311,7 +335,42 @@ namespace flexroute
             }
 
             report("refine", iteration);
-            Refinement refinement = refineRoute(routed.route, scenario, world, worldRef, options, weights);
+            const double budgetLeft = options.refineTimeLimit - result.timings.refine;
+            Refinement refinement =
+                refineRoute(routed.route, scenario, world, worldRef, options, weights, cancel, budgetLeft);
+            if (refinement.stop == StopReason::Cancelled || cancelled(cancel))
+            {
+                result.iterations.push_back(record);
+                result.status = LoopStatus::Cancelled;
+                result.message = "cancelled during refinement";
+                break;
+            }
+            const bool outOfTime = refinement.stop == StopReason::TimeLimit;
+            const bool perRefinementLimit = options.refiner.timeLimit < budgetLeft;
+            const std::string limitText =
+                "refinement time limit of " +
+                (perRefinementLimit ? secondsText(options.refiner.timeLimit) + " per refinement"
+                                    : secondsText(options.refineTimeLimit)) +
+                " ran out in pass " + std::to_string(iteration);
+            if (outOfTime && !refinement.after.converged)
+            {
+                // No full-gravity equilibrium (not even q) was found: nothing of this pass can be reported.
+                result.timings.refine += refinement.seconds;
+                record.refineSeconds = refinement.seconds;
+                record.action = FeedbackAction::Stop;
+                result.iterations.push_back(record);
+                result.status = LoopStatus::TimeLimit;
+                if (!result.refined)
+                {
+                    result.router = std::move(routed);
+                    result.finalWeights = weights;
+                    result.message = limitText + " before an equilibrium at full gravity was found: nominal route only";
+                }
+                else
+                    result.message = limitText + " before an equilibrium at full gravity was found; the previous pass "
+                                                 "stands";
+                break;
+            }
             const double rMin = scenario.component.minBendRadius;
             record.optimizerMinClearance = refinement.after.minClearance;
             record.objectiveBefore = refinement.before.objective;
@@ -345,6 +404,20 @@ namespace flexroute
             result.nominalProfile = refinement.nominal;
             result.feedbackIterations = iteration;
 
+            if (outOfTime)
+            {
+                record.acceptable = acceptable(refinement.after, rMin, options.bendRadiusSlack);
+                record.action = record.acceptable ? FeedbackAction::Accept : FeedbackAction::Stop;
+                result.iterations.push_back(record);
+                result.status = LoopStatus::TimeLimit;
+                const std::string where =
+                    refinement.stages > 0 ? " (gravity stage " + std::to_string(refinement.stages) + " of " +
+                                                std::to_string(options.refiner.gravityStages) + ")"
+                                          : " (before the first gravity stage)";
+                result.message = limitText + where + "; the best configuration found so far is reported (" +
+                                 (record.acceptable ? "acceptable" : "not acceptable") + ")";
+                break;
+            }
             const LoopWeights previous = weights;
             record.action = feedback(refinement.after, rMin, options.bendRadiusSlack, epsilon, weights);
             record.acceptable = record.action == FeedbackAction::Accept;
@@ -377,6 +450,14 @@ namespace flexroute
             {
                 result.status = LoopStatus::Cancelled;
                 result.message = "cancelled during feedback";
+                break;
+            }
+            if (result.timings.refine >= options.refineTimeLimit)
+            {
+                result.status = LoopStatus::TimeLimit;
+                result.message = "refinement time limit of " + secondsText(options.refineTimeLimit) +
+                                 " ran out after pass " + std::to_string(iteration) +
+                                 "; the last refined configuration is reported (not acceptable)";
                 break;
             }
             report("feedback", iteration);

@@ -110,7 +110,8 @@ namespace flexroute
             const double area = 3.14159265358979323846 * settings_.tubeRadius * settings_.tubeRadius;
             const double step = settings_.clearanceStep > 0.0 ? settings_.clearanceStep : settings_.gridSpacing / 4.0;
             Sweep sweep(roadmap_->grid(), roadmap_->environment(), settings_.weights, area, step);
-            sweep_ = std::make_unique<SweepResult>(sweep.run(start_.position, goal_.position, deadline, cancel));
+            sweep_ = std::make_unique<SweepResult>(sweep.run(start_.position, goal_.position, deadline, cancel,
+                                                                   settings_.threads));
             stats.sweepTime = seconds(sweepStart, Clock::now());
             stats.sweepEdgesChecked = sweep_->edgesChecked;
             stats.sweepOptimum = sweep_->optimum;

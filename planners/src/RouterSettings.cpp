@@ -57,6 +57,8 @@ namespace flexroute
         requireNonNegative(clearanceStep, "clearance step");
         if (memoryLimit == 0)
             throw InvalidArgument("routing setting memory limit must be > 0");
+        if (threads < 1)
+            throw InvalidArgument("routing setting threads = " + std::to_string(threads) + " must be >= 1");
     }
 
     const char *toString(RouterStatus status)

@@ -223,13 +223,14 @@ namespace flexroute
     }
 
     SweepResult Sweep::run(const Eigen::Vector3d &start, const Eigen::Vector3d &goal,
-                           std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel) const
+                           std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel,
+                           int threads) const
     {
         SweepResult result;
         SweepResult::Status goalStatus = SweepResult::Status::Complete;
         std::uint64_t goalChecked = 0;
         std::exception_ptr goalError;
-        std::thread goalThread([&]() {
+        const auto goalField = [&]() {
             try
             {
                 goalStatus = field(goal, result.fromGoal, deadline, cancel, goalChecked);
@@ -238,7 +239,10 @@ namespace flexroute
             {
                 goalError = std::current_exception();
             }
-        });
+        };
+        std::thread goalThread;
+        if (threads >= 2)
+            goalThread = std::thread(goalField);
         std::uint64_t startChecked = 0;
         SweepResult::Status startStatus = SweepResult::Status::Complete;
         std::exception_ptr startError;
@@ -250,7 +254,10 @@ namespace flexroute
         {
             startError = std::current_exception();
         }
-        goalThread.join();
+        if (goalThread.joinable())
+            goalThread.join();
+        else
+            goalField();
         if (startError)
             std::rethrow_exception(startError);
         if (goalError)

@@ -22,6 +22,18 @@ namespace flexroute
             return std::chrono::duration<double>(Clock::now() - begin).count();
         }
 
+        /** Marks \e report as stopped when \e stop asks; true then. */
+        bool stopRequested(const StopToken &stop, int iteration, SolveReport &report)
+        {
+            const StopReason reason = stop.reason();
+            if (reason == StopReason::None)
+                return false;
+            report.status = reason == StopReason::Cancelled ? SolveStatus::Cancelled : SolveStatus::TimeLimit;
+            report.message = std::string(reason == StopReason::Cancelled ? "cancelled" : "time limit reached") +
+                             " after " + std::to_string(iteration) + " Newton iterations";
+            return true;
+        }
+
         void requireRange(bool ok, const char *name, double value)
         {
             if (!ok)
@@ -155,7 +167,7 @@ namespace flexroute
     }
 
     bool EquilibriumSolver::newton(const CosseratRod &rod, RodState &state, double loadFactor, double tolerance,
-                                   int maxIterations, SolveReport &report)
+                                   int maxIterations, const StopToken &stop, SolveReport &report)
     {
         Eigen::VectorXd gradient;
         Eigen::VectorXd step;
@@ -164,6 +176,8 @@ namespace flexroute
         double previous = std::numeric_limits<double>::infinity();
         for (int iteration = 0;; ++iteration)
         {
+            if (stopRequested(stop, report.iterations, report))
+                return false;
             auto begin = Clock::now();
             const double energy = rod.assemble(state, loadFactor, gradient, &hessian_);
             report.assemblySeconds += secondsSince(begin);
@@ -208,6 +222,8 @@ namespace flexroute
             double alpha = 1.0;
             for (int backtrack = 0; !accepted && backtrack < options_.maxBacktracks; ++backtrack, alpha *= 0.5)
             {
+                if (stopRequested(stop, report.iterations, report))
+                    return false;
                 trial = rod.update(state, alpha * step);
                 const double trialEnergy = rod.energy(trial, loadFactor);
                 accepted = std::isfinite(trialEnergy) && trialEnergy <= energy + options_.armijo * alpha * slope;
@@ -238,7 +254,7 @@ namespace flexroute
                              formatNumber(report.residual) + ")";
     }
 
-    SolveReport EquilibriumSolver::solve(CosseratRod &rod)
+    SolveReport EquilibriumSolver::solve(CosseratRod &rod, const StopToken &stop)
     {
         const auto begin = Clock::now();
         const double contactBefore = rod.contactQuerySeconds();
@@ -256,7 +272,8 @@ namespace flexroute
             const int budget = increment >= 1.0 ? remaining : std::min(options_.maxStageIterations, remaining);
             RodState trial = converged;
             const int before = report.iterations;
-            if (budget > 0 && newton(rod, trial, target, last ? options_.tolerance : options_.stageTolerance, budget, report))
+            if (budget > 0 &&
+                newton(rod, trial, target, last ? options_.tolerance : options_.stageTolerance, budget, stop, report))
             {
                 converged = std::move(trial);
                 load = target;
@@ -264,6 +281,11 @@ namespace flexroute
                 if (report.iterations - before <= 4)
                     increment *= 2.0;
                 continue;
+            }
+            if (report.stopped())
+            {
+                failed = true;
+                break;
             }
             if (report.iterations >= options_.maxIterations)
             {
@@ -289,21 +311,21 @@ namespace flexroute
         return report;
     }
 
-    SolveReport EquilibriumSolver::solveWarm(CosseratRod &rod)
+    SolveReport EquilibriumSolver::solveWarm(CosseratRod &rod, const StopToken &stop)
     {
         const auto begin = Clock::now();
         const double contactBefore = rod.contactQuerySeconds();
         SolveReport report;
         report.warmStart = true;
         RodState state = rod.state();
-        if (newton(rod, state, 1.0, options_.tolerance, options_.maxIterations, report))
+        if (newton(rod, state, 1.0, options_.tolerance, options_.maxIterations, stop, report))
         {
             report.status = SolveStatus::Converged;
             finish(rod, state, 1.0, report);
         }
-        else if (options_.coldFallback)
+        else if (options_.coldFallback && !report.stopped())
         {
-            SolveReport cold = solve(rod);
+            SolveReport cold = solve(rod, stop);
             cold.iterations += report.iterations;
             cold.factorizations += report.factorizations;
             cold.message = "warm start failed (" + report.message + "); cold: " + cold.message;

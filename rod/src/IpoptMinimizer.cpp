@@ -29,6 +29,18 @@ namespace flexroute
             bool finite() const { return std::isfinite(f) && g.allFinite(); }
         };
 
+        /** Thrown out of Ipopt (RethrowNonIpoptException) when MinimizationProblem::stop asks to stop
+            during an evaluation. */
+        struct StopRequested
+        {
+            StopReason reason;
+        };
+
+        Termination terminationOf(StopReason reason)
+        {
+            return reason == StopReason::Cancelled ? Termination::Cancelled : Termination::TimeLimit;
+        }
+
         /** The problem in scaled variables z = x / scale, with f, ∇f and the dense Jacobian of g by
             finite differences computed together (each perturbed point costs one f and one g call). */
         class FiniteDifferenceNlp : public Ipopt::TNLP
@@ -48,10 +60,16 @@ namespace flexroute
             int iterations() const { return iterations_; }
             bool budgetExhausted() const { return evaluations_ >= options_.maxEvaluations; }
             const Eigen::VectorXd &finalPoint() const { return final_; }
+            /** The last iterate whose derivatives were computed (Ipopt asks for them at every accepted
+                iterate); null before the first. */
+            const Sample *lastIterate() const { return iterate_.z.size() == n_ ? &iterate_ : nullptr; }
+            /** Why the intermediate callback asked Ipopt to stop (None when it did not). */
+            StopReason stopReason() const { return stopReason_; }
 
             /** f and g at the scaled point \e z (projected into the box); counts one evaluation. */
             Sample sample(const Eigen::VectorXd &z)
             {
+                throwIfStopRequested();
                 Sample s;
                 s.z = z;
                 const Eigen::VectorXd x = problem_.bounds.project(problem_.bounds.fromScaled(z));
@@ -59,6 +77,7 @@ namespace flexroute
                 s.f = std::isfinite(f) ? f : infinity;
                 s.g = m_ > 0 ? problem_.constraints(x) : Eigen::VectorXd();
                 ++evaluations_;
+                throwIfStopRequested();  // the evaluation may have been cut short: discard it
                 if (s.g.size() != m_)
                     throw InvalidArgument("IpoptMinimizer: constraint function returned " +
                                           std::to_string(s.g.size()) + " values, expected " + std::to_string(m_));
@@ -154,7 +173,8 @@ namespace flexroute
                                        Ipopt::IpoptCalculatedQuantities *) override
             {
                 iterations_ = iteration;
-                return !budgetExhausted();
+                stopReason_ = problem_.stop.reason();
+                return stopReason_ == StopReason::None && !budgetExhausted();
             }
 
             void finalize_solution(Ipopt::SolverReturn, Ipopt::Index, const Ipopt::Number *x, const Ipopt::Number *,
@@ -173,6 +193,13 @@ namespace flexroute
             }
 
         private:
+            void throwIfStopRequested() const
+            {
+                const StopReason reason = problem_.stop.reason();
+                if (reason != StopReason::None)
+                    throw StopRequested{reason};
+            }
+
             const Sample &at(const Ipopt::Number *x) { return point(Eigen::Map<const Eigen::VectorXd>(x, n_)); }
 
             /** Central differences with step h in scaled variables; one-sided next to a bound or when a
@@ -208,6 +235,7 @@ namespace flexroute
                         return false;
                 }
                 derivativesValid_ = true;
+                iterate_ = base;
                 return true;
             }
 
@@ -237,6 +265,8 @@ namespace flexroute
             Eigen::VectorXd gradient_;
             Eigen::MatrixXd jacobian_;
             Eigen::VectorXd final_;
+            Sample iterate_;
+            StopReason stopReason_{StopReason::None};
             int evaluations_{0};
             int iterations_{0};
         };
@@ -347,19 +377,40 @@ namespace flexroute
         }
         if (app->Initialize() != Ipopt::Solve_Succeeded)
             throw std::runtime_error("IpoptMinimizer: Ipopt could not be initialised");
-        const Ipopt::ApplicationReturnStatus status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
-
+        Ipopt::ApplicationReturnStatus status = Ipopt::User_Requested_Stop;
+        StopReason stop = StopReason::None;
         MinimizerResult result;
-        result.termination = terminationOf(status, nlp->budgetExhausted());
-        const Eigen::VectorXd zFinal = nlp->finalPoint().size() == problem.bounds.size()
-                                           ? nlp->finalPoint()
-                                           : problem.bounds.toScaled(problem.bounds.project(problem.start));
-        result.x = problem.bounds.project(problem.bounds.fromScaled(zFinal));
-        const Sample last = nlp->point(problem.bounds.toScaled(result.x));
-        result.f = last.f;
-        result.g = last.g;
-        if (!std::isfinite(result.f))
-            result.termination = Termination::Failed;
+        try
+        {
+            status = app->OptimizeTNLP(Ipopt::GetRawPtr(nlp));
+            stop = status == Ipopt::User_Requested_Stop ? nlp->stopReason() : StopReason::None;
+            if (stop == StopReason::None)
+            {
+                result.termination = terminationOf(status, nlp->budgetExhausted());
+                const Eigen::VectorXd zFinal = nlp->finalPoint().size() == problem.bounds.size()
+                                                   ? nlp->finalPoint()
+                                                   : problem.bounds.toScaled(problem.bounds.project(problem.start));
+                result.x = problem.bounds.project(problem.bounds.fromScaled(zFinal));
+                const Sample last = nlp->point(problem.bounds.toScaled(result.x));
+                result.f = last.f;
+                result.g = last.g;
+                if (!std::isfinite(result.f))
+                    result.termination = Termination::Failed;
+            }
+        }
+        catch (const StopRequested &request)
+        {
+            stop = request.reason;
+        }
+        if (stop != StopReason::None)
+        {
+            // The last iterate Ipopt accepted, with the values it was judged by (no new solve).
+            result.termination = terminationOf(stop);
+            const Sample *iterate = nlp->lastIterate();
+            result.x = problem.bounds.project(iterate ? problem.bounds.fromScaled(iterate->z) : problem.start);
+            result.f = iterate ? iterate->f : infinity;
+            result.g = iterate ? iterate->g : Eigen::VectorXd::Constant(problem.constraintCount, -infinity);
+        }
         result.evaluations = nlp->evaluations();
         result.iterations = nlp->iterations();
         if (options_.derivativeTest)

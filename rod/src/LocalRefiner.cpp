@@ -64,6 +64,9 @@ namespace flexroute
         requireFinite(clearanceCap, "clearanceCap", true);
         requireFinite(clearanceMargin, "clearanceMargin", false);
         requireFinite(bendRadiusSlack, "bendRadiusSlack", false);
+        if (!(timeLimit > 0.0))
+            throw InvalidArgument("LocalRefinerOptions: timeLimit must be > 0 (or +inf), got " +
+                                  formatNumber(timeLimit));
         if (bendRadiusSlack >= 1.0)
             throw InvalidArgument("LocalRefinerOptions: bendRadiusSlack must be < 1, got " +
                                   formatNumber(bendRadiusSlack));
@@ -244,11 +247,17 @@ namespace flexroute
         if (start)
         {
             rod_.setState(start->state);
-            report = solver_.solveWarm(rod_);
+            report = solver_.solveWarm(rod_, stop_);
         }
         else
-            report = solver_.solve(rod_);
+            report = solver_.solve(rod_, stop_);
         evaluation.converged = report.converged();
+        if (report.stopped())
+        {
+            stopReason_ = report.status == SolveStatus::Cancelled ? StopReason::Cancelled : StopReason::TimeLimit;
+            evaluation.constraints = Eigen::VectorXd::Constant(constraintCount(), -infinity);
+            return;
+        }
         if (!evaluation.converged)
         {
             ++failedSolves_;
@@ -270,8 +279,26 @@ namespace flexroute
         evaluation.x = x;
         evaluation.gravityFactor = gravityFactor;
         solveAt(x, gravityFactor, evaluation);
+        keepIfBest(evaluation);
         last_ = std::move(evaluation);
         return last_;
+    }
+
+    bool LocalRefiner::betterAtFullGravity(const Evaluation &a, const Evaluation &b) const
+    {
+        const double violationA = violationOf(a.constraints);
+        const double violationB = violationOf(b.constraints);
+        if (violationA != violationB)
+            return violationA < violationB;
+        return objectiveValue(a, constrained_) < objectiveValue(b, constrained_);
+    }
+
+    void LocalRefiner::keepIfBest(const Evaluation &evaluation)
+    {
+        if (evaluation.gravityFactor != 1.0 || !evaluation.converged)
+            return;
+        if (!bestFull_.converged || betterAtFullGravity(evaluation, bestFull_))
+            bestFull_ = evaluation;
     }
 
     RefinedConfiguration LocalRefiner::configuration(const Evaluation &evaluation, const Eigen::VectorXd &x) const
@@ -307,7 +334,8 @@ namespace flexroute
         return initialWins ? initial : previous;
     }
 
-    RefinementResult LocalRefiner::refine(Minimizer &minimizer, const RefinementWeights &weights)
+    RefinementResult LocalRefiner::refine(Minimizer &minimizer, const RefinementWeights &weights,
+                                          const std::atomic<bool> *cancel)
     {
         weights.validate();
         const auto begin = std::chrono::steady_clock::now();
@@ -315,6 +343,10 @@ namespace flexroute
         archive_.clear();
         archiveNext_ = 0;
         last_ = Evaluation{};
+        bestFull_ = Evaluation{};
+        stop_ = StopToken::after(options_.timeLimit, cancel);
+        stopReason_ = StopReason::None;
+        constrained_ = minimizer.supportsConstraints();
         innerSolves_ = failedSolves_ = evaluations_ = 0;
 
         const BoxBounds box = bounds();
@@ -328,10 +360,14 @@ namespace flexroute
         // q: a cold solve (the solver ramps gravity itself) at the start design and full gravity.
         result.before = configuration(evaluate(x0, 1.0), x0);
 
-        const bool constrained = minimizer.supportsConstraints();
+        const bool constrained = constrained_;
         Eigen::VectorXd x = x0;
         for (int stage = 1; stage <= options_.gravityStages; ++stage)
         {
+            if (stopReason_ == StopReason::None)
+                stopReason_ = stop_.reason();
+            if (stopReason_ != StopReason::None)
+                break;
             const double factor = static_cast<double>(stage) / options_.gravityStages;
             // Nelder–Mead ranks feasibility-first and needs a good vertex to start from; Ipopt copes
             // with an infeasible start itself (and restarting it from x0 measured worse on three-tori).
@@ -355,14 +391,31 @@ namespace flexroute
                 problem.violation = [this, factor](const Eigen::VectorXd &point) {
                     return violationOf(evaluate(point, factor).constraints);
                 };
+            problem.stop = stop_;
             RefinementStage record{factor, minimizer.minimize(problem)};
+            if (record.minimizer.termination == Termination::Cancelled)
+                stopReason_ = StopReason::Cancelled;
+            else if (record.minimizer.termination == Termination::TimeLimit && stopReason_ == StopReason::None)
+                stopReason_ = StopReason::TimeLimit;
             if (std::isfinite(record.minimizer.f))
                 x = record.minimizer.x;
             result.stages.push_back(std::move(record));
         }
 
-        const Evaluation &optimum = evaluate(x, 1.0);
+        // Normally q(x*) at full gravity (a cache hit after the last stage); after a stop, the best
+        // full-gravity configuration seen, without another solve.
+        Evaluation stoppedAt;  // not converged unless a full-gravity solve finished
+        if (stopReason_ == StopReason::None)
+            evaluate(x, 1.0);
+        if (stopReason_ != StopReason::None)
+        {
+            if (bestFull_.converged)
+                stoppedAt = bestFull_;
+            x = bestFull_.converged ? bestFull_.x : x0;
+        }
+        const Evaluation &optimum = stopReason_ == StopReason::None ? last_ : stoppedAt;
         result.after = configuration(optimum, x);
+        result.stopReason = stopReason_;
         // Leave the rod in q(x*): the last solve may have been at another point (cache hit).
         applyDesign(x);
         rod_.setGravity(fullGravity_);

@@ -14,6 +14,10 @@ namespace flexroute
                 return "iteration-limit";
             case Termination::Infeasible:
                 return "infeasible";
+            case Termination::Cancelled:
+                return "cancelled";
+            case Termination::TimeLimit:
+                return "time-limit";
             case Termination::Failed:
                 break;
         }

@@ -59,6 +59,17 @@ namespace flexroute
         {
         };
 
+        /** Thrown out of the search when MinimizationProblem::stop asks to stop. */
+        struct StopRequested
+        {
+            StopReason reason;
+        };
+
+        Termination terminationOf(StopReason reason)
+        {
+            return reason == StopReason::Cancelled ? Termination::Cancelled : Termination::TimeLimit;
+        }
+
         /** One or two simplex runs over one problem; owns the evaluation count and the best point. */
         class SimplexSearch
         {
@@ -77,9 +88,13 @@ namespace flexroute
             {
                 MinimizerResult result;
                 Termination termination = Termination::EvaluationBudget;
+                bool stopped = false;
+                // The start point stands (unevaluated, +inf) if the search is stopped before its first value.
+                best_.z = problem_.bounds.toScaled(problem_.start);
+                best_.x = problem_.start;
                 try
                 {
-                    best_ = evaluate(problem_.bounds.toScaled(problem_.start));
+                    best_ = evaluate(best_.z);
                     termination = simplexRun(best_);
                     if (termination == Termination::Converged && options_.restart)
                         termination = simplexRun(best_);
@@ -88,7 +103,12 @@ namespace flexroute
                 {
                     termination = Termination::EvaluationBudget;
                 }
-                if (!std::isfinite(best_.f))
+                catch (const StopRequested &stop)
+                {
+                    termination = terminationOf(stop.reason);
+                    stopped = true;
+                }
+                if (!std::isfinite(best_.f) && !stopped)
                     termination = Termination::Failed;
                 result.x = best_.x;
                 result.f = best_.f;
@@ -108,17 +128,26 @@ namespace flexroute
             {
                 if (evaluations_ >= options_.maxEvaluations)
                     throw BudgetExhausted{};
+                throwIfStopRequested();
                 Vertex v;
                 v.z = z.cwiseMax(zLower_).cwiseMin(zUpper_);
                 v.x = problem_.bounds.project(problem_.bounds.fromScaled(v.z));
                 const double f = problem_.objective(v.x);
                 ++evaluations_;
+                throwIfStopRequested();  // the evaluation may have been cut short: discard it
                 v.f = std::isfinite(f) ? f : infinity;  // failed evaluations (inf, NaN) are +inf
                 const double violation = problem_.violation ? problem_.violation(v.x) : 0.0;
                 v.violation = std::isfinite(v.f) && violation >= 0.0 && std::isfinite(violation) ? violation : infinity;
                 if (better(v, best_))
                     best_ = v;
                 return v;
+            }
+
+            void throwIfStopRequested() const
+            {
+                const StopReason reason = problem_.stop.reason();
+                if (reason != StopReason::None)
+                    throw StopRequested{reason};
             }
 
             std::vector<Vertex> initialSimplex(const Vertex &start)

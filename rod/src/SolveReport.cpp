@@ -14,6 +14,10 @@ namespace flexroute
                 return "line-search-failed";
             case SolveStatus::ContinuationFailed:
                 return "continuation-failed";
+            case SolveStatus::Cancelled:
+                return "cancelled";
+            case SolveStatus::TimeLimit:
+                return "time-limit";
         }
         return "unknown";
     }

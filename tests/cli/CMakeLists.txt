@@ -18,3 +18,14 @@ foreach(case IN LISTS FLEXROUTE_CLI_CASES)
             ${expected} ${CMAKE_CURRENT_BINARY_DIR}/${name})
   set_tests_properties(cli.route_verify.${name} PROPERTIES TIMEOUT 600)
 endforeach()
+
+# Limits and Ctrl-C of `flexroute route` (issue 9): SIGINT / SIGTERM during routing and refinement
+# end with exit 130 within 2 s and leave the output directory as it was; --refine-time-limit ends
+# refinement with the documented status and a valid route.json; bad --threads / --refine-time-limit
+# values exit 2. One ctest per case (tests/cli/interrupt.py describes them).
+foreach(case IN ITEMS sigint-routing sigint-loop-route sigint-refinement sigterm refine-time-limit bad-options)
+  add_test(NAME cli.limits.${case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.py $<TARGET_FILE:flexroute>
+            ${CMAKE_CURRENT_BINARY_DIR}/limits-${case} ${case})
+  set_tests_properties(cli.limits.${case} PROPERTIES TIMEOUT 300)
+endforeach()

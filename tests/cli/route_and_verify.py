@@ -1,12 +1,14 @@
 #!/usr/bin/python3
 """Routes a scenario with the flexroute CLI, checks the exit status, verifies the result with
-`flexroute verify` (an independent check), and routes it a second time to check that route.json is
-byte-identical apart from timings (determinism).
+`flexroute verify` (an independent check), and checks determinism: route.json is byte-identical
+apart from the values of its "time" objects over three runs, with --threads 1, --threads 2, and
+--threads 2 again.
 
 usage: route_and_verify.py FLEXROUTE SCENARIO EXPECTED_EXIT WORKDIR
 SCENARIO 'engine-bay' is generated first with `flexroute make-scene engine-bay --seed 1`."""
 import json
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -17,12 +19,13 @@ def run(command):
     return result.returncode, result.stdout, result.stderr
 
 
-def without_timings(value):
-    if isinstance(value, dict):
-        return {k: without_timings(v) for k, v in value.items() if k != "time"}
-    if isinstance(value, list):
-        return [without_timings(v) for v in value]
-    return value
+# The "time" objects ({"prepare": ..., "total": ...} in stats, {"route": ..., "refine": ...} per
+# feedback iteration) hold wall times; they contain no nested object.
+TIME_OBJECT = re.compile(r'"time": \{[^{}]*\}')
+
+
+def without_timings(text):
+    return TIME_OBJECT.sub('"time": {}', text)
 
 
 def fail(message):
@@ -40,17 +43,17 @@ def main():
             fail("make-scene exited %d: %s" % (code, err))
         scenario = workdir + "/bay/engine-bay.yaml"
 
-    outputs = []
-    for attempt in ("first", "second"):
+    texts = []
+    for attempt, threads in (("first", 1), ("second", 2), ("third", 2)):
         out_dir = os.path.join(workdir, attempt)
-        code, out, err = run([flexroute, "route", scenario, "-o", out_dir, "--quiet"])
-        print(out.strip())
+        code, out, err = run([flexroute, "route", scenario, "-o", out_dir, "--quiet", "--threads", str(threads)])
+        print("[--threads %d] %s" % (threads, out.strip()))
         if code != expected:
             fail("route exited %d, expected %d\n%s%s" % (code, expected, out, err))
-        with open(os.path.join(out_dir, "route.json")) as f:
-            outputs.append(json.load(f))
+        with open(os.path.join(out_dir, "route.json"), "rb") as f:
+            texts.append(f.read().decode("utf-8"))
 
-    first, second = outputs
+    first = json.loads(texts[0])
     if expected == 0:
         code, out, err = run([flexroute, "verify", scenario, os.path.join(workdir, "first", "route.json"), "--quiet"])
         if code != 0:
@@ -59,9 +62,14 @@ def main():
     else:
         if first["status"] != "no_route" or not first["message"]:
             fail("expected status no_route with a message, got %r / %r" % (first["status"], first["message"]))
-    if without_timings(first) != without_timings(second):
-        fail("two runs gave different route.json (apart from timings)")
-    print("PASS")
+    if TIME_OBJECT.search(texts[0]) is None:
+        fail("route.json has no \"time\" object: the timing filter of this test is out of date")
+    reference = without_timings(texts[0])
+    for name, text in (("--threads 2", texts[1]), ("a second run with --threads 2", texts[2])):
+        if without_timings(text) != reference:
+            fail("route.json with --threads 1 and %s differ (apart from timings)" % name)
+    print("PASS: route.json identical with --threads 1, 2 and 2 (apart from %d time objects)"
+          % len(TIME_OBJECT.findall(texts[0])))
 
 
 if __name__ == "__main__":

@@ -1,8 +1,11 @@
 // flexroute route SCENARIO -o DIR: nominal routing (and, with the loop, refinement), writing DIR/route.json.
+#include <algorithm>
 #include <atomic>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <optional>
+#include <thread>
 
 #include <nlohmann/json.hpp>
 
@@ -19,6 +22,7 @@
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
+#include "flexroute/statespace/Errors.h"
 #include "flexroute/writers/ReportWriter.h"
 
 namespace flexroute::cli
@@ -28,6 +32,25 @@ namespace flexroute::cli
     namespace
     {
         std::atomic<bool> interrupted{false};
+
+        /** Largest --threads accepted, and the cap of the default (hardware concurrency). */
+        constexpr int kMaxThreads = 256;
+        constexpr int kDefaultThreadCap = 8;
+        /** Default of --refine-time-limit [s] (docs/refinement.md, "Limits"). */
+        constexpr double kDefaultRefineTimeLimit = 120.0;
+
+        int defaultThreads()
+        {
+            const unsigned hardware = std::thread::hardware_concurrency();
+            return std::clamp(static_cast<int>(hardware), 1, kDefaultThreadCap);
+        }
+
+        /** What the command itself needs besides the scenario: threads and the refinement time limit. */
+        struct RunLimits
+        {
+            int threads{1};
+            double refineTimeLimit{kDefaultRefineTimeLimit};
+        };
 
         extern "C" void onInterrupt(int)
         {
@@ -50,6 +73,12 @@ namespace flexroute::cli
                 ("weight-clearance", po::value<double>(), "override routing.weights.clearance (w_phi)")  //
                 ("weight-segments", po::value<double>(), "override routing.weights.segments (w_N)")  //
                 ("time-limit", po::value<double>(), "override routing.time_limit [s]")          //
+                ("refine-time-limit", po::value<double>()->default_value(kDefaultRefineTimeLimit),
+                 "wall-time limit of all refinement [s], > 0 (inf: none); when it runs out the best "
+                 "refined configuration so far is reported")  //
+                ("threads", po::value<int>()->default_value(defaultThreads()),
+                 "worker threads of world preparation and the R3 sweep, 1..256 (default: hardware "
+                 "concurrency, at most 8); results do not depend on it")  //
                 ("quiet,q", po::bool_switch(), "no progress on stderr");
             return options;
         }
@@ -69,6 +98,22 @@ namespace flexroute::cli
             {
                 throw ScenarioError(scenario.sourceFile, "routing", error.what());
             }
+        }
+
+        /** The --threads and --refine-time-limit values. \throws ScenarioError naming the option. */
+        RunLimits readLimits(const po::variables_map &variables)
+        {
+            RunLimits limits;
+            limits.threads = variables["threads"].as<int>();
+            if (limits.threads < 1 || limits.threads > kMaxThreads)
+                throw ScenarioError("command line", "--threads",
+                                    "must be in [1, " + std::to_string(kMaxThreads) + "], got " +
+                                        std::to_string(limits.threads));
+            limits.refineTimeLimit = variables["refine-time-limit"].as<double>();
+            if (!(limits.refineTimeLimit > 0.0))
+                throw ScenarioError("command line", "--refine-time-limit",
+                                    "must be > 0 seconds, got " + formatNumber(limits.refineTimeLimit));
+            return limits;
         }
 
         /** Applies the command-line overrides; they take precedence over the file. */
@@ -129,10 +174,12 @@ namespace flexroute::cli
         };
 
         RoutingOutcome routeNominal(const Scenario &scenario, const std::shared_ptr<const World> &world,
-                                    const Progress &progress)
+                                    const RunLimits &limits, const Progress &progress)
         {
+            RouterSettings settings = RouterSettings::fromScenario(scenario);
+            settings.threads = limits.threads;
             NominalRouter router(makeWorldEnvironment(world, scenario.component), scenario.start, scenario.goal,
-                                 RouterSettings::fromScenario(scenario));
+                                 settings);
             std::string lastPhase;
             RoutingOutcome outcome;
             outcome.router = router.solve(&interrupted, [&](const RouterProgress &update) {
@@ -143,12 +190,16 @@ namespace flexroute::cli
             return outcome;
         }
 
-        RoutingOutcome routeWithLoop(const Scenario &scenario, const World &world, const Progress &progress)
+        RoutingOutcome routeWithLoop(const Scenario &scenario, const World &world, const RunLimits &limits,
+                                     const Progress &progress)
         {
             std::string lastPhase;
             int lastIteration = -1;
+            LoopOptions options;
+            options.threads = limits.threads;
+            options.refineTimeLimit = limits.refineTimeLimit;
             RoutingLoopResult loop =
-                runRoutingLoop(scenario, world, LoopOptions{}, &interrupted, [&](const LoopProgress &update) {
+                runRoutingLoop(scenario, world, options, &interrupted, [&](const LoopProgress &update) {
                     if (update.phase == lastPhase && update.iteration == lastIteration)
                         return;
                     lastPhase = update.phase;
@@ -162,7 +213,8 @@ namespace flexroute::cli
             RoutingOutcome outcome;
             outcome.router = loop.router;
             outcome.refineSeconds = loop.timings.refine;
-            if (loop.status == LoopStatus::NominalOnly || loop.status == LoopStatus::NotAccepted)
+            if (loop.status == LoopStatus::NominalOnly || loop.status == LoopStatus::NotAccepted ||
+                loop.status == LoopStatus::TimeLimit)
                 outcome.note = loop.message;
             outcome.loop = std::move(loop);
             return outcome;
@@ -186,6 +238,10 @@ namespace flexroute::cli
                               "; refined (%s): %s, min clearance %.3f mm, %d feedback iterations",
                               outcome.loop->optimizer.c_str(), outcome.loop->after.feasible ? "feasible" : "NOT feasible",
                               outcome.loop->after.minClearance, outcome.loop->feedbackIterations);
+            used = static_cast<int>(std::strlen(line));
+            if (outcome.loop && outcome.loop->status == LoopStatus::TimeLimit && used < static_cast<int>(sizeof line))
+                std::snprintf(line + used, sizeof line - static_cast<std::size_t>(used),
+                              "; refinement stopped by --refine-time-limit");
             return line;
         }
     }  // namespace
@@ -204,14 +260,18 @@ namespace flexroute::cli
 
         Scenario scenario;
         std::shared_ptr<const World> world;
+        RunLimits limits;
         try
         {
+            limits = readLimits(*variables);
             const std::string path = (*variables)["scenario"].as<std::string>();
             progress.stage("reading", path);
             scenario = readScenario(path);
             applyOverrides(*variables, scenario);
             validateRoutingSettings(scenario);
-            world = World::build(scenario, WorldOptions{},
+            WorldOptions worldOptions;
+            worldOptions.threads = limits.threads;
+            world = World::build(scenario, worldOptions,
                                  [&](const std::string &stage, double done) { progress.fraction(stage, done); });
         }
         catch (const InvalidArgument &error)
@@ -226,8 +286,8 @@ namespace flexroute::cli
         RoutingOutcome outcome;
         try
         {
-            outcome = (*variables)["nominal-only"].as<bool>() ? routeNominal(scenario, world, progress)
-                                                              : routeWithLoop(scenario, *world, progress);
+            outcome = (*variables)["nominal-only"].as<bool>() ? routeNominal(scenario, world, limits, progress)
+                                                              : routeWithLoop(scenario, *world, limits, progress);
         }
         catch (const InvalidArgument &error)
         {

@@ -34,7 +34,8 @@ namespace
         for (const auto &command : kSubcommands)
             std::fprintf(out, "  %-10s %s\n", command.name, command.summary);
         std::fprintf(out, "\n'flexroute <command> --help' describes a command's options.\n"
-                          "Exit status: 0 solved, 1 no route, 2 invalid input.\n");
+                          "Exit status: 0 solved, 1 no route, 2 invalid input, 3 internal error,\n"
+                          "130 interrupted by SIGINT/SIGTERM (route: nothing written).\n");
     }
 }  // namespace
 

@@ -38,9 +38,20 @@ namespace flexroute
            options.weightLimit (then the last pass stands) or scenario.refinement.feedbackIterations
            updates were made.
 
-        Without a refinement block, with `enabled: false` or without a material, only step 1 runs
-        and the status is NominalOnly with a message saying why. \e cancel (may be null) is passed to
-        the router and checked between phases. Deterministic.
+        Without a refinement block, with `enabled: false`, without a material or when the rod would
+        need more than options.refineMemoryLimit (refinementMemoryEstimate), only step 1 runs and the
+        status is NominalOnly with a message saying why.
+
+        Limits: \e cancel (may be null) reaches the router and the refiner down to every Newton
+        iteration of the inner solves, so a raised flag ends the call within one iteration
+        (status Cancelled; the result is then not meant to be used). When options.refineTimeLimit
+        (over all refinements of the call) runs out, the refinement under way returns the best
+        full-gravity configuration it has evaluated, no further feedback pass starts, and the status
+        is TimeLimit with a message naming the pass and gravity stage and whether the reported
+        configuration is acceptable; if not even the start design's equilibrium was found, the
+        previous pass stands or, in the first pass, the nominal route only (refined = false).
+        The router runs with options.threads (its R³ sweep). Deterministic, except where a time limit
+        cuts a computation short.
         \throws InvalidArgument if the options are invalid, ScenarioError/InvalidArgument as the
         router, rod and refiner constructors for bad settings. */
     RoutingLoopResult runRoutingLoop(const Scenario &scenario, const World &world, const LoopOptions &options = {},

@@ -1,6 +1,9 @@
 #ifndef FLEXROUTE_LOOP_LOOPOPTIONS_H
 #define FLEXROUTE_LOOP_LOOPOPTIONS_H
 
+#include <cstddef>
+#include <limits>
+
 #include "flexroute/rod/IpoptMinimizer.h"
 #include "flexroute/rod/LocalRefiner.h"
 #include "flexroute/rod/NelderMead.h"
@@ -27,6 +30,20 @@ namespace flexroute
         bool keepAcceptableStart{true};
         /** \brief Largest spacing of the reported refined samples [mm] (route.json asks for <= 1 mm). */
         double sampleSpacing{1.0};
+        /** \brief Wall-time budget of all refinements of one runRoutingLoop call [s], > 0; +inf (the
+            default) = none. Routing time does not count (the scenario's routing.time_limit bounds each
+            route). Each refinement gets what is left of the budget (and at most refiner.timeLimit);
+            when it runs out the loop ends with LoopStatus::TimeLimit and the best refined
+            configuration found so far (see runRoutingLoop). */
+        double refineTimeLimit{std::numeric_limits<double>::infinity()};
+        /** \brief Memory cap of a refinement [bytes], > 0: a rod whose estimate
+            (refinementMemoryEstimate) exceeds it is not refined (LoopStatus::NominalOnly with a
+            message). The rod, its solver and its archive grow linearly with refinement.elements,
+            which the scenario format does not bound above. */
+        std::size_t refineMemoryLimit{std::size_t(1) << 30};
+        /** \brief Threads of the loop's parallel parts, >= 1: the router's R³ sweep
+            (RouterSettings::threads). Refinement is sequential. Results do not depend on it. */
+        int threads{2};
         /** \brief Refiner settings; minBendRadius is overwritten with the component's r_min. The
             refiner asks for the strict bend limit at full gravity, so that a refined q* is `feasible`
             by the strict test, with bendRadiusSlack 1e-3 in the intermediate gravity stages, and for a 0.25 mm clearance margin at the rod nodes
@@ -57,6 +74,12 @@ namespace flexroute
         /** \brief \throws InvalidArgument naming the first out-of-range field. */
         void validate() const;
     };
+
+    /** \brief An upper bound of the memory one refinement of a rod with \e elements elements takes
+        [bytes]: rod, equilibrium solver (Hessian and its factorisation), the warm-start archive of
+        LocalRefinerOptions::archiveSize states, the configurations kept, and the reported samples.
+        \throws InvalidArgument if \e elements < 1. */
+    std::size_t refinementMemoryEstimate(int elements, int archiveSize);
 }  // namespace flexroute
 
 #endif

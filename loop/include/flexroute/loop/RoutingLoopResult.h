@@ -19,10 +19,13 @@ namespace flexroute
                         ///< refined configuration is reported (not acceptable)
         NominalOnly,    ///< the route was found but refinement could not run (message says why)
         NoRoute,        ///< the router found no route (router.status says which kind)
-        Cancelled       ///< the cancellation flag was raised
+        Cancelled,      ///< the cancellation flag was raised
+        TimeLimit       ///< LoopOptions::refineTimeLimit ran out: the best refined configuration found
+                        ///< so far is reported (refined; message says whether it is acceptable), or
+                        ///< the nominal route only when no equilibrium had been found yet (!refined)
     };
 
-    /** \brief "accepted", "not_accepted", "nominal_only", "no_route", "cancelled". */
+    /** \brief "accepted", "not_accepted", "nominal_only", "no_route", "cancelled", "time_limit". */
     const char *toString(LoopStatus status);
 
     /** \brief One point of a clearance profile: arc length [mm] and surface clearance [mm]. */

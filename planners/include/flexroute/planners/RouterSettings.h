@@ -26,6 +26,11 @@ namespace flexroute
         double exclusionStart{0.1};     ///< first μ of Algorithm 1
         double exclusionStep{0.1};      ///< μ increment of Algorithm 1
         std::size_t memoryLimit{std::size_t(4) << 30};  ///< cap on roadmap + search memory [bytes]
+        /** \brief Threads of the solve, >= 1. The R³ sweep is the router's only parallel part: with 2 or
+            more it computes π_S and π_G concurrently, with 1 one after the other on the calling
+            thread (it has two fields, so more than 2 threads change nothing). The result does not
+            depend on it; only RouterStats::sweepEdgesChecked may (two threads can test an edge both). */
+        int threads{2};
 
         /** \brief How far from a port roadmap nodes are tried as port connections [mm]; 0 = automatic
             (4·h + 2·largest radius + l_min). */

@@ -54,11 +54,13 @@ namespace flexroute
         Sweep(const SpatialGrid &grid, const RoutingEnvironment &environment, const RoutingWeights &weights,
               double area, double clearanceStep);
 
-        /** \brief Runs both sweeps. Stops early (status TimeLimit / Cancelled) when \e deadline
-            passes or \e *cancel becomes true (cancel may be null).
+        /** \brief Runs both sweeps: on two threads when \e threads >= 2, else π_S then π_G on the
+            calling thread (the same fields either way). Stops early (status TimeLimit / Cancelled)
+            when \e deadline passes or \e *cancel becomes true (cancel may be null).
             \throws whatever the environment's functions throw. */
         SweepResult run(const Eigen::Vector3d &start, const Eigen::Vector3d &goal,
-                        std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel) const;
+                        std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel,
+                        int threads = 2) const;
 
         /** \brief Bytes the sweep needs for the grid (checked against the memory cap up front). */
         static std::size_t memoryEstimate(const SpatialGrid &grid);

@@ -6,6 +6,7 @@
 #include "flexroute/rod/BandedHessian.h"
 #include "flexroute/rod/CosseratRod.h"
 #include "flexroute/rod/SolveReport.h"
+#include "flexroute/rod/StopToken.h"
 
 namespace flexroute
 {
@@ -47,7 +48,11 @@ namespace flexroute
 
         The residual is |g| / F with the rotational gradient divided by the element length (moment →
         force) and F = max(weight, EI / L²). The solver writes the result into the rod's state only
-        when it is finite; it never returns NaN. Not thread-safe (it reuses its factorisation). */
+        when it is finite; it never returns NaN. Not thread-safe (it reuses its factorisation).
+
+        Both solves poll a StopToken before every Newton step and line-search trial: when it asks to
+        stop, the solve ends at once with status Cancelled or TimeLimit (no cold fallback), and the rod
+        keeps its last converged state, as after any failure. */
     class EquilibriumSolver
     {
     public:
@@ -56,12 +61,13 @@ namespace flexroute
 
         const SolverOptions &options() const { return options_; }
 
-        /** \brief Cold solve: from rod.initialState() with gravity continuation 0 → g. */
-        SolveReport solve(CosseratRod &rod);
+        /** \brief Cold solve: from rod.initialState() with gravity continuation 0 → g; ends early
+            when \e stop asks (see the class comment). */
+        SolveReport solve(CosseratRod &rod, const StopToken &stop = {});
 
         /** \brief Warm solve: from rod.state() at full gravity (falls back to a cold solve on failure
-            when options().coldFallback). */
-        SolveReport solveWarm(CosseratRod &rod);
+            when options().coldFallback, unless \e stop asked to stop). */
+        SolveReport solveWarm(CosseratRod &rod, const StopToken &stop = {});
 
         /** \brief The relative residual of \e state (see the class comment). */
         static double residual(const CosseratRod &rod, const Eigen::VectorXd &gradient);
@@ -73,7 +79,7 @@ namespace flexroute
         using Factorization = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>, Eigen::Lower, Eigen::NaturalOrdering<int>>;
 
         bool newton(const CosseratRod &rod, RodState &state, double loadFactor, double tolerance, int maxIterations,
-                    SolveReport &report);
+                    const StopToken &stop, SolveReport &report);
         bool newtonStep(const CosseratRod &rod, const Eigen::VectorXd &gradient, Eigen::VectorXd &step,
                         SolveReport &report);
         Eigen::VectorXd negativeCurvature(const CosseratRod &rod, const Eigen::VectorXd &gradient) const;

@@ -35,6 +35,9 @@ namespace flexroute
         evaluation (+inf, NaN) is reported to Ipopt as an evaluation error, which makes it shorten the
         step. The returned x is projected into the box (Ipopt may relax bounds by 1e-8). Ipopt's
         "search direction becomes too small" counts as converged (the iterate no longer moves).
+        MinimizationProblem::stop is polled by the intermediate callback (returning false stops Ipopt)
+        and around every evaluation (an evaluation under way is discarded and Ipopt is left at once);
+        the result is then the last accepted iterate with termination Cancelled or TimeLimit.
         Not thread-safe: Ipopt 3.11 with MUMPS keeps global state, so run one minimisation at a time. */
     class IpoptMinimizer : public Minimizer
     {

@@ -1,7 +1,9 @@
 #ifndef FLEXROUTE_ROD_LOCALREFINER_H
 #define FLEXROUTE_ROD_LOCALREFINER_H
 
+#include <atomic>
 #include <functional>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -11,6 +13,7 @@
 #include "flexroute/rod/EquilibriumSolver.h"
 #include "flexroute/rod/Minimizer.h"
 #include "flexroute/rod/RefinementResult.h"
+#include "flexroute/rod/StopToken.h"
 
 namespace flexroute
 {
@@ -56,6 +59,10 @@ namespace flexroute
         double ksSharpness{100.0};       ///< ρ of the KS aggregate −(1/ρ) log Σ exp(−ρ v_i) (v normalised)
         double clearanceCap{10.0};       ///< normalised clearances above this count as this
         int archiveSize{64};             ///< converged states kept for warm starts
+        /** Wall-time limit of one refine() call [s], > 0; +inf (the default) = none. When it runs out,
+            refine() ends at once with the best full-gravity configuration found so far (see
+            LocalRefiner::refine). */
+        double timeLimit{std::numeric_limits<double>::infinity()};
         SolverOptions solver;            ///< inner equilibrium solves
 
         /** \brief \throws InvalidArgument naming the first out-of-range field. */
@@ -111,8 +118,17 @@ namespace flexroute
         const LocalRefinerOptions &options() const { return options_; }
 
         /** \brief Refines from the rod's current design values (projected into the box).
+
+            Stops early when \e *cancel becomes true (\e cancel may be null) or options().timeLimit
+            runs out: the flag and the deadline reach every inner solve and every optimiser
+            evaluation, so refine() returns within one Newton iteration or line-search trial. The
+            result then says why (RefinementResult::stopReason); \e after is the best configuration
+            at full gravity evaluated so far (feasibility first, then the objective: the start design q
+            when no later full-gravity solve had finished, not converged when not even q had), and
+            the rod is left in it.
             \throws InvalidArgument if the weights are invalid. */
-        RefinementResult refine(Minimizer &minimizer, const RefinementWeights &weights);
+        RefinementResult refine(Minimizer &minimizer, const RefinementWeights &weights,
+                                const std::atomic<bool> *cancel = nullptr);
 
         /** \brief Objective parts of the rod's current configuration (no solve). */
         ObjectiveParts objectiveParts(const RodResults &results) const;
@@ -136,6 +152,8 @@ namespace flexroute
         };
 
         const Evaluation &evaluate(const Eigen::VectorXd &x, double gravityFactor);
+        void keepIfBest(const Evaluation &evaluation);
+        bool betterAtFullGravity(const Evaluation &a, const Evaluation &b) const;
         void solveAt(const Eigen::VectorXd &x, double gravityFactor, Evaluation &evaluation);
         void archive(const Eigen::VectorXd &x, double gravityFactor);
         const ArchivedState *nearest(const Eigen::VectorXd &z, double gravityFactor) const;
@@ -160,6 +178,10 @@ namespace flexroute
         std::vector<ArchivedState> archive_;
         std::size_t archiveNext_{0};
         Evaluation last_;
+        StopToken stop_;
+        StopReason stopReason_{StopReason::None};  // why a solve or a minimiser was stopped
+        bool constrained_{false};
+        Evaluation bestFull_;  // best converged full-gravity evaluation of this refine() call
         int innerSolves_{0};
         int failedSolves_{0};
         int evaluations_{0};

@@ -6,6 +6,7 @@
 #include <Eigen/Core>
 
 #include "flexroute/rod/BoxBounds.h"
+#include "flexroute/rod/StopToken.h"
 
 namespace flexroute
 {
@@ -31,6 +32,10 @@ namespace flexroute
             v = 0 beats any point with v > 0, a smaller v beats a larger one, and f decides among
             points of equal v (Deb 2000). Empty: every point counts as feasible. */
         ViolationFunction violation;
+        /** Polled by the optimiser before and after every evaluation: when it asks to stop, the
+            optimiser returns at once with its best point so far (an evaluation that was under way is
+            discarded) and termination Cancelled or TimeLimit. Default: never stops. */
+        StopToken stop;
 
         /** \brief \throws InvalidArgument if the objective is missing, the start does not match the
             bounds or is not finite, constraintCount < 0, or constraints are announced but missing. */

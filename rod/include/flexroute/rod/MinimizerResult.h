@@ -14,10 +14,13 @@ namespace flexroute
         EvaluationBudget,  ///< the budget of objective evaluations ran out
         IterationLimit,    ///< the iteration limit ran out
         Infeasible,        ///< the constraints could not be satisfied (constrained optimisers)
-        Failed             ///< no finite objective value, or the optimiser gave up otherwise
+        Failed,            ///< no finite objective value, or the optimiser gave up otherwise
+        Cancelled,         ///< MinimizationProblem::stop's cancellation flag was raised
+        TimeLimit          ///< MinimizationProblem::stop's deadline passed
     };
 
-    /** \brief "converged", "evaluation-budget", "iteration-limit", "infeasible" or "failed". */
+    /** \brief "converged", "evaluation-budget", "iteration-limit", "infeasible", "failed", "cancelled" or
+        "time-limit". */
     const char *toString(Termination termination);
 
     /** \brief What a Minimizer returns: the best point found and how it got there. */

@@ -33,7 +33,9 @@ namespace flexroute
         compares values; otherwise by f alone. A run stops when both the simplex size and the spread
         of values (violations and f) are small, or when the best vertex has stalled for
         stallIterations iterations (if > 0); then it restarts once with a fresh simplex around the
-        best point. The evaluation budget is a hard cap over both runs.
+        best point. The evaluation budget is a hard cap over both runs. MinimizationProblem::stop is
+        polled around every evaluation; when it asks, the search returns its best vertex so far at once
+        (termination Cancelled or TimeLimit).
         Ties are broken by the Lagarias rules (a new point goes after the old ones of equal value), so
         the run is deterministic. */
     class NelderMead : public Minimizer

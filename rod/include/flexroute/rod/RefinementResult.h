@@ -9,6 +9,7 @@
 #include "flexroute/rod/MinimizerResult.h"
 #include "flexroute/rod/RodResults.h"
 #include "flexroute/rod/RodState.h"
+#include "flexroute/rod/StopToken.h"
 
 namespace flexroute
 {
@@ -48,7 +49,10 @@ namespace flexroute
         std::string optimizer;                 ///< Minimizer::name()
         RefinedConfiguration before;           ///< q: the start design at full gravity
         RefinedConfiguration after;            ///< q*: the refined design at full gravity
-        std::vector<RefinementStage> stages;   ///< gravity ramp, last = full gravity
+        std::vector<RefinementStage> stages;   ///< gravity ramp, last = full gravity (fewer when stopped)
+        /** None when every stage ran; Cancelled / TimeLimit when refine() was stopped early (then
+            \e after is the best full-gravity configuration evaluated before the stop). */
+        StopReason stopReason{StopReason::None};
         int evaluations{0};                    ///< objective evaluations requested by the optimisers
         int innerSolves{0};                    ///< equilibrium solves (cached repeats excluded)
         int failedSolves{0};                   ///< inner solves that did not converge

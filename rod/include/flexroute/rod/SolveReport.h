@@ -13,7 +13,9 @@ namespace flexroute
         Converged,          ///< residual below the tolerance at full load
         MaxIterations,      ///< the iteration budget ran out
         LineSearchFailed,   ///< no acceptable step along a descent direction
-        ContinuationFailed  ///< the load increment fell below its minimum
+        ContinuationFailed, ///< the load increment fell below its minimum
+        Cancelled,          ///< the StopToken's cancellation flag was raised
+        TimeLimit           ///< the StopToken's deadline passed
     };
 
     /** \brief What an EquilibriumSolver call did. On failure the rod keeps the last converged
@@ -38,9 +40,13 @@ namespace flexroute
 
         /** \brief True when status is Converged. */
         bool converged() const { return status == SolveStatus::Converged; }
+
+        /** \brief True when the solve was stopped by its StopToken (Cancelled or TimeLimit). */
+        bool stopped() const { return status == SolveStatus::Cancelled || status == SolveStatus::TimeLimit; }
     };
 
-    /** \brief "converged", "max-iterations", "line-search-failed" or "continuation-failed". */
+    /** \brief "converged", "max-iterations", "line-search-failed", "continuation-failed", "cancelled" or
+        "time-limit". */
     const char *toString(SolveStatus status);
 }  // namespace flexroute
 
