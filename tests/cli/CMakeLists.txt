@@ -29,3 +29,12 @@ foreach(case IN ITEMS sigint-routing sigint-loop-route sigint-refinement sigterm
             ${CMAKE_CURRENT_BINARY_DIR}/limits-${case} ${case})
   set_tests_properties(cli.limits.${case} PROPERTIES TIMEOUT 300)
 endforeach()
+
+# Fig. 7(a): the engine bay's AC hose under the length, clearance and segment-count priorities gives
+# three different routes with the expected ordering, each verified (tests/cli/engine_bay_priorities.py).
+if(TARGET flexroute)
+  add_test(NAME cli.engine_bay_priorities
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/engine_bay_priorities.py $<TARGET_FILE:flexroute>
+            ${CMAKE_CURRENT_BINARY_DIR}/engine-bay-priorities 40)
+  set_tests_properties(cli.engine_bay_priorities PROPERTIES TIMEOUT 600)
+endif()

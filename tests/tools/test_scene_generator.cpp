@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 #include <yaml-cpp/yaml.h>
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <cstdint>
@@ -272,7 +273,13 @@ TEST(EngineBayGenerator, ManySeedsAllPassTheirChecks)
         const EngineBayScene scene = flexroute::scene::generateEngineBay({seed, SceneDetail::Small});
         EXPECT_GT(scene.startClearance, scene.hoseRadius + 4.0) << "seed " << seed;
         EXPECT_GT(scene.goalClearance, scene.hoseRadius + 4.0) << "seed " << seed;
-        EXPECT_GT(scene.corridorClearance, 30.0) << "seed " << seed;
+        ASSERT_EQ(scene.corridors.size(), 3u) << "seed " << seed;
+        for (const auto &corridor : scene.corridors)
+        {
+            EXPECT_GE(corridor.requiredClearance, scene.hoseRadius + 2.0) << corridor.name;
+            EXPECT_GT(corridor.clearance, corridor.requiredClearance) << corridor.name << ", seed " << seed;
+        }
+        EXPECT_GE(scene.corridors[2].requiredClearance, scene.hoseRadius + 20.0);
         EXPECT_EQ(scene.hoseCount, 20) << "seed " << seed;
     }
 }
@@ -353,24 +360,80 @@ TEST_F(FullEngineBay, PortsAndTheirLegsAreClear)
     EXPECT_LE(scene_->goalClearance, goalClearance + 1e-6);
     EXPECT_GE(scene_->goalClearance, goalClearance - 0.25);
     // The ports sit on their parts: something is within a few centimetres, so they are real ports.
+    // The goal port's ray passes straight above the start port (the rays of the two ports meet).
+    const Vec meet = {start[0], start[1], goal[2]};
+    const Vec back = sub(goal, meet);
+    EXPECT_NEAR(norm(cross(back, goalDirection)), 0.0, 1e-6);
+    EXPECT_GT(dot(back, goalDirection), 0.0);
     EXPECT_LT(sampledClearance(stl_->triangles, start, start, 1.0, 100.0), 30.0);
     EXPECT_LT(sampledClearance(stl_->triangles, goal, goal, 1.0, 100.0), 30.0);
 }
 
-TEST_F(FullEngineBay, FreeCorridorJoinsThePortLegs)
+/** Turning angle of the polyline at sample i (between the chords to its neighbours). */
+static double turnAt(const std::vector<Eigen::Vector3d> &c, std::size_t i)
 {
-    const std::vector<Eigen::Vector3d> &corridor = scene_->corridor;
-    ASSERT_GE(corridor.size(), 2u);
+    const Eigen::Vector3d in = (c[i] - c[i - 1]).normalized(), out = (c[i + 1] - c[i]).normalized();
+    return std::acos(std::clamp(in.dot(out), -1.0, 1.0));
+}
+
+TEST_F(FullEngineBay, FreeCorridorsJoinThePortsWithTheHoseRules)
+{
+    ASSERT_EQ(scene_->corridors.size(), 3u);
     const double leg = scene_->portLegLength;
-    EXPECT_LT((corridor.front() - (scene_->start.position + leg * scene_->start.direction)).norm(), 1e-9);
-    EXPECT_LT((corridor.back() - (scene_->goal.position - leg * scene_->goal.direction)).norm(), 1e-9);
-    double clearance = 100.0;
-    for (std::size_t i = 1; i < corridor.size(); ++i)
-        clearance = std::min(clearance,
-                             sampledClearance(stl_->triangles, toVec(corridor[i - 1]), toVec(corridor[i]), 1.0, 100.0));
-    // Room for the hose (radius 8) plus bends of radius 60 cutting the corners.
-    EXPECT_GT(clearance, 30.0);
-    EXPECT_GE(clearance, scene_->corridorClearance - 1e-6);
+    for (std::size_t index = 0; index < scene_->corridors.size(); ++index)
+    {
+        const auto &corridor = scene_->corridors[index];
+        const std::vector<Eigen::Vector3d> &c = corridor.centreline;
+        ASSERT_GE(c.size(), 3u) << corridor.name;
+        EXPECT_LT((c.front() - scene_->start.position).norm(), 1e-9) << corridor.name;
+        EXPECT_LT((c.back() - scene_->goal.position).norm(), 1e-9) << corridor.name;
+        // Leaves along the start direction and arrives along the goal direction.
+        EXPECT_GT((c[1] - c[0]).normalized().dot(scene_->start.direction), 1.0 - 1e-9) << corridor.name;
+        EXPECT_GT((c.back() - c[c.size() - 2]).normalized().dot(scene_->goal.direction), 1.0 - 1e-9) << corridor.name;
+        // C1 with bends no tighter than 60 mm: the discrete curvature (turn / chord) stays below 1/60.
+        double length = 0.0, travelled = 0.0, clearance = 100.0;
+        for (std::size_t i = 1; i < c.size(); ++i)
+        {
+            ASSERT_LE((c[i] - c[i - 1]).norm(), 2.0 + 1e-9) << corridor.name;
+            length += (c[i] - c[i - 1]).norm();
+        }
+        for (std::size_t i = 1; i + 1 < c.size(); ++i)
+        {
+            const double chord = 0.5 * ((c[i] - c[i - 1]).norm() + (c[i + 1] - c[i]).norm());
+            EXPECT_LE(turnAt(c, i) / chord, 1.0 / 60.0 * 1.001) << corridor.name << " sample " << i;
+        }
+        // Its clearance beyond the port legs, by the independent brute force.
+        for (std::size_t i = 1; i < c.size(); ++i)
+        {
+            const double before = travelled;
+            travelled += (c[i] - c[i - 1]).norm();
+            if (before < leg || travelled > length - leg)
+                continue;
+            clearance = std::min(clearance, sampledClearance(stl_->triangles, toVec(c[i - 1]), toVec(c[i]), 0.5, 100.0));
+        }
+        EXPECT_GT(clearance, scene_->hoseRadius + 2.0) << corridor.name;
+        EXPECT_GT(clearance, corridor.requiredClearance) << corridor.name;
+        EXPECT_GE(clearance, corridor.clearance - 1e-6) << corridor.name;
+        EXPECT_LE(clearance, corridor.clearance + 0.25) << corridor.name;
+        if (index < 2)  // tight by design: the coolant pipe passes within a few millimetres of the hose
+            EXPECT_LT(clearance, scene_->hoseRadius + 8.0) << corridor.name;
+        else  // the roomy corridor keeps 20 mm beyond the hose radius
+            EXPECT_GT(clearance, scene_->hoseRadius + 20.0) << corridor.name;
+    }
+    // The corridors are different routes: each pair is more than 40 mm apart somewhere.
+    for (std::size_t i = 0; i < scene_->corridors.size(); ++i)
+        for (std::size_t j = i + 1; j < scene_->corridors.size(); ++j)
+        {
+            double apart = 0.0;
+            for (const Eigen::Vector3d &p : scene_->corridors[i].centreline)
+            {
+                double nearest = 1e9;
+                for (const Eigen::Vector3d &q : scene_->corridors[j].centreline)
+                    nearest = std::min(nearest, (p - q).norm());
+                apart = std::max(apart, nearest);
+            }
+            EXPECT_GT(apart, 40.0) << scene_->corridors[i].name << " / " << scene_->corridors[j].name;
+        }
 }
 
 TEST_F(FullEngineBay, ScenarioYamlHasTheRequiredKeys)

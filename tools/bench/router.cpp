@@ -7,15 +7,19 @@
 //   bench_router --benchmark_filter=Resolution        # Fig. 6(b, c)
 //   bench_router --benchmark_filter=EngineBay         # issue 4's engine bay and Fig. 7(a)
 //
-// The engine bay (flexroute::scene, seed 1, full detail, about 1.14 M triangles) is generated once
+// The engine bay (flexroute::scene, seed 1, full detail, about 1.16 M triangles) is generated once
 // into $TMPDIR/flexroute-bench-engine-bay and read back like the command line reads it.
 // EngineBayPrepare builds the World (mesh load, hierarchy, field); EngineBayRoute solves the AC
-// hose on a world built once, under the three priorities of Fig. 7(a), with the sweep's distance
-// shortcut as shipped ("exact": field bound first, then exact end-point distances) and as before
-// ("field": the field bound alone), side by side; the rest of the sweep is the same in both.
+// hose on a world built once, under the three priorities of Fig. 7(a) (length {1, 0, 0}, clearance
+// {0.01, 1, 0}, segments {1, 0, 1000}), with the sweep's distance shortcut as shipped ("exact": field
+// bound first, then exact end-point distances) and as before ("field": the field bound alone), side by
+// side; the rest of the sweep is the same in both. Its counters are Fig. 7(a)'s table: length_mm,
+// min_clearance_mm, bends, route_s (the router's total wall time) and cpu_s (process CPU time of one
+// solve, all threads). The clearance priority's search takes about a minute, so it runs once.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <ctime>
 #include <filesystem>
 #include <limits>
 #include <map>
@@ -197,12 +201,17 @@ namespace
             environment.blockedDistance = -std::numeric_limits<double>::infinity();
         }
         RouterResult result;
+        double cpuSeconds = 0.0;
         for (auto _ : state)
         {
+            const std::clock_t before = std::clock();
             NominalRouter router(environment, p.scenario.start, p.scenario.goal, settings);
             result = router.solve();
+            cpuSeconds = static_cast<double>(std::clock() - before) / CLOCKS_PER_SEC;
         }
         report(state, result);
+        state.counters["route_s"] = result.stats.totalTime;
+        state.counters["cpu_s"] = cpuSeconds;
         if (!result.solved())
             return;
         int bends = 0;
@@ -230,7 +239,7 @@ namespace
                     ->ArgNames({"priority", "exact"})
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime()
-                    ->Iterations(3);
+                    ->Iterations(which == 1 ? 1 : 3);
         const std::pair<SearchStrategy, bool> table[] = {
             {SearchStrategy::Dijkstra, false},   {SearchStrategy::Dijkstra, true},   {SearchStrategy::BiDijkstra, false},
             {SearchStrategy::BiDijkstra, true},  {SearchStrategy::AStarEuclid, false}, {SearchStrategy::AStarEuclid, true},

@@ -18,7 +18,8 @@ namespace flexroute::scene
     namespace
     {
         constexpr double pi = 3.14159265358979323846;
-        constexpr double reportCap = 100.0;  // [mm] clearances are measured up to this distance
+        constexpr double reportCap = 100.0;   // [mm] port clearances are measured up to this distance
+        constexpr double corridorCap = 50.0;  // [mm] corridor clearances up to this (keeps the check fast)
 
         std::string vectorText(const Eigen::Vector3d &v)
         {
@@ -95,6 +96,51 @@ namespace flexroute::scene
             return segmentSoupDistance(mesh, port.position, legEnd, reportCap);
         }
 
+        /** The triangles of \e mesh whose box meets the box of \e points grown by \e cutoff + 1 mm: every
+            triangle nearer than \e cutoff to a segment between the points (same pad as segmentSoupDistance). */
+        TriangleSoup trianglesNear(const TriangleSoup &mesh, const std::vector<Eigen::Vector3d> &points, double cutoff)
+        {
+            AxisAlignedBox box;
+            for (const Eigen::Vector3d &p : points)
+                box.extend(p);
+            const Eigen::Array3d low = box.min.array() - cutoff - 1.0, high = box.max.array() + cutoff + 1.0;
+            TriangleSoup near;
+            for (std::size_t t = 0; t < mesh.size(); ++t)
+            {
+                const Eigen::Vector3d a = mesh.vertex(t, 0), b = mesh.vertex(t, 1), c = mesh.vertex(t, 2);
+                const Eigen::Array3d lo = a.cwiseMin(b).cwiseMin(c).array(), hi = a.cwiseMax(b).cwiseMax(c).array();
+                if ((hi >= low).all() && (lo <= high).all())
+                    near.addTriangle(a, b, c);
+            }
+            return near;
+        }
+
+        /** The corridor of \e design with its clearance beyond the port legs, by exact segment distances. */
+        SceneCorridor measuredCorridor(const TriangleSoup &mesh, const layout::CorridorDesign &design)
+        {
+            SceneCorridor corridor;
+            corridor.name = design.name;
+            corridor.centreline = layout::filletedCentreline(design.corners, layout::minBendRadius, 2.0);
+            corridor.requiredClearance = design.requiredClearance;
+            corridor.clearance = corridorCap;
+            double total = 0.0;
+            for (std::size_t i = 1; i < corridor.centreline.size(); ++i)
+                total += (corridor.centreline[i] - corridor.centreline[i - 1]).norm();
+            const TriangleSoup near = trianglesNear(mesh, corridor.centreline, corridorCap);
+            double travelled = 0.0;
+            for (std::size_t i = 1; i < corridor.centreline.size(); ++i)
+            {
+                const double before = travelled;
+                travelled += (corridor.centreline[i] - corridor.centreline[i - 1]).norm();
+                if (before < layout::minStraightLength || travelled > total - layout::minStraightLength)
+                    continue;  // the port legs are checked with the ports
+                corridor.clearance = std::min(corridor.clearance,
+                                              segmentSoupDistance(near, corridor.centreline[i - 1],
+                                                                  corridor.centreline[i], corridorCap));
+            }
+            return corridor;
+        }
+
         void verify(const EngineBayScene &scene)
         {
             const AxisAlignedBox extent = scene.mesh.bounds();
@@ -110,7 +156,8 @@ namespace flexroute::scene
             };
             check("the start port or its straight leg", scene.startClearance, scene.requiredPortClearance);
             check("the goal port or its straight leg", scene.goalClearance, scene.requiredPortClearance);
-            check("the free corridor between the ports", scene.corridorClearance, scene.requiredCorridorClearance);
+            for (const SceneCorridor &corridor : scene.corridors)
+                check(("the corridor '" + corridor.name + "'").c_str(), corridor.clearance, corridor.requiredClearance);
         }
     }  // namespace
 
@@ -144,13 +191,8 @@ namespace flexroute::scene
         scene.portLegLength = layout::minStraightLength;
         scene.startClearance = portClearance(scene.mesh, scene.start, true);
         scene.goalClearance = portClearance(scene.mesh, scene.goal, false);
-        scene.corridor = layout::corridor();
-        scene.requiredCorridorClearance = layout::corridorClearance;
-        scene.corridorClearance = reportCap;
-        for (std::size_t i = 1; i < scene.corridor.size(); ++i)
-            scene.corridorClearance = std::min(
-                scene.corridorClearance,
-                segmentSoupDistance(scene.mesh, scene.corridor[i - 1], scene.corridor[i], reportCap));
+        for (const layout::CorridorDesign &design : layout::corridorDesigns())
+            scene.corridors.push_back(measuredCorridor(scene.mesh, design));
         verify(scene);
         scene.scenarioYaml = scenarioText(options, scene);
         return scene;

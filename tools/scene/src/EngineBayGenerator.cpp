@@ -22,6 +22,7 @@ namespace flexroute::scene
         constexpr int bracketAttempts = 110;
         constexpr int hoseAttempts = 400;
         constexpr double placementStep = 10.0;  // [mm] spline step of the clutter checks, detail-independent
+        constexpr double keepOutStep = 25.0;    // [mm] corridor chords of the keep-out test (1.3 mm off a 60 mm arc)
 
         using V = Eigen::Vector3d;
 
@@ -64,11 +65,8 @@ namespace flexroute::scene
     EngineBayGenerator::EngineBayGenerator(const EngineBayOptions &options)
       : tessellation_(EngineBayTessellation::of(options.detail)), random_(options.seed), builder_(soup_)
     {
-        const ScenePort start = layout::startPort(), goal = layout::goalPort();
-        corridorPath_.push_back(start.position);
-        for (const V &point : layout::corridor())
-            corridorPath_.push_back(point);
-        corridorPath_.push_back(goal.position);
+        for (const layout::CorridorDesign &design : layout::corridorDesigns())
+            corridorPaths_.push_back(layout::filletedCentreline(design.corners, layout::minBendRadius, keepOutStep));
 
         solids_ = {boxOf({250, -192, 120}, {718, 192, 700}),     // block, head, cover, coils, oil pan
                    boxOf({290, -325, 530}, {720, -160, 705}),    // intake plenum and runners
@@ -267,8 +265,9 @@ namespace flexroute::scene
         pulley(axis + V(162, 0, 0), 60, 36, 6);  // magnetic clutch
         const int small = tessellation_.smallSegments;
         // Discharge boss with its hex fitting; the start port stands off its top.
-        builder_.revolve({660, -290, 355}, V::UnitZ(), {{0, 0}, {12, 0}, {12, 20}, {0, 20}}, small);
-        builder_.revolve({660, -290, 358}, V::UnitZ(), {{0, 0}, {17, 0}, {17, 8}, {0, 8}}, 6);
+        const V boss(layout::dischargeBossAxis.x(), layout::dischargeBossAxis.y(), layout::dischargeBossTop - 20.0);
+        builder_.revolve(boss, V::UnitZ(), {{0, 0}, {12, 0}, {12, 20}, {0, 20}}, small);
+        builder_.revolve(boss + V(0, 0, 3), V::UnitZ(), {{0, 0}, {17, 0}, {17, 8}, {0, 8}}, 6);
         // Suction boss.
         builder_.revolve({590, -290, 355}, V::UnitZ(), {{0, 0}, {14, 0}, {14, 22}, {0, 22}}, small);
         builder_.revolve({590, -290, 358}, V::UnitZ(), {{0, 0}, {19, 0}, {19, 8}, {0, 8}}, 6);
@@ -351,10 +350,12 @@ namespace flexroute::scene
                                  1.5 * tessellation_.finPitch);
         for (const double side : {-1.0, 1.0})
             builder_.cylinder({898, side * 356.0, 220}, V::UnitZ(), 16, 390, tessellation_.largeSegments / 2);
-        // Inlet boss on the right header tank, pointing rearwards; the goal port stands off its end.
-        builder_.revolve({890, -356, 450}, -V::UnitX(), {{0, 0}, {12, 0}, {12, 18}, {0, 18}},
-                         tessellation_.smallSegments);
-        builder_.revolve({890, -356, 450}, -V::UnitX(), {{0, 0}, {16, 0}, {16, 6}, {0, 6}}, 6);
+        // Inlet boss high on the right header tank, pointing rearwards and inboard; the goal port stands
+        // off its end.
+        const V inward = -layout::goalDirection();
+        const V bossRoot = layout::condenserBossEnd() - 24.0 * inward;
+        builder_.revolve(bossRoot, inward, {{0, 0}, {12, 0}, {12, 24}, {0, 24}}, tessellation_.smallSegments);
+        builder_.revolve(bossRoot, inward, {{0, 0}, {16, 0}, {16, 8}, {0, 8}}, 6);
         // Outlet (liquid line) boss lower on the same tank.
         builder_.revolve({890, -356, 300}, -V::UnitX(), {{0, 0}, {9, 0}, {9, 18}, {0, 18}},
                          tessellation_.smallSegments);
@@ -429,6 +430,10 @@ namespace flexroute::scene
              sides);                                                                           // brake line
         hose({{718, -60, 580}, {740, -40, 640}, {700, 0, 690}, {600, 40, 690}}, 8, sides);     // breather
         static_assert(fixedHoseCount == 9, "the fixed hose list above holds nine hoses");
+        // The steel coolant pipe that crosses between the two port rays (layout::coolantPipe).
+        const layout::CoolantPipe pipe = layout::coolantPipe();
+        builder_.tube({pipe.center - pipe.halfLength * pipe.axis, pipe.center + pipe.halfLength * pipe.axis}, pipe.radius,
+                      tessellation_.hoseSides, true);
     }
 
     int EngineBayGenerator::hoseCount() const
@@ -444,9 +449,10 @@ namespace flexroute::scene
 
     bool EngineBayGenerator::clearOfCorridor(const V &point, double extent) const
     {
-        for (std::size_t i = 1; i < corridorPath_.size(); ++i)
-            if (pointSegmentDistance(point, corridorPath_[i - 1], corridorPath_[i]) < layout::clutterKeepOut + extent)
-                return false;
+        for (const std::vector<V> &path : corridorPaths_)
+            for (std::size_t i = 1; i < path.size(); ++i)
+                if (pointSegmentDistance(point, path[i - 1], path[i]) < layout::clutterKeepOut + extent)
+                    return false;
         return true;
     }
 

@@ -93,7 +93,7 @@ namespace flexroute::scene
         SeededRandom random_;
         TriangleSoup soup_;
         MeshBuilder builder_;
-        std::vector<Eigen::Vector3d> corridorPath_;  // start port ... goal port
+        std::vector<std::vector<Eigen::Vector3d>> corridorPaths_;  // each: start port ... goal port
         std::vector<AxisAlignedBox> solids_;         // coarse boxes of the big parts, for clutter placement
         std::vector<MountPatch> hosePatches_;
         std::vector<MountPatch> clutterPatches_;

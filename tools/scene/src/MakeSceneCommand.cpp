@@ -26,9 +26,11 @@ namespace
                     scene.bracketCount, scene.boltCount);
         std::printf("  bounding box  [%.1f, %.1f, %.1f] .. [%.1f, %.1f, %.1f] mm\n", box.min.x(), box.min.y(),
                     box.min.z(), box.max.x(), box.max.y(), box.max.z());
-        std::printf("  port clearance start %.1f mm, goal %.1f mm (required > %.1f); corridor %.1f mm (> %.1f)\n",
-                    scene.startClearance, scene.goalClearance, scene.requiredPortClearance, scene.corridorClearance,
-                    scene.requiredCorridorClearance);
+        std::printf("  port clearance start %.1f mm, goal %.1f mm (required > %.1f)\n", scene.startClearance,
+                    scene.goalClearance, scene.requiredPortClearance);
+        for (const flexroute::scene::SceneCorridor &corridor : scene.corridors)
+            std::printf("  corridor '%s': centre-line distance %.1f mm (> %.1f)\n", corridor.name.c_str(),
+                        corridor.clearance, corridor.requiredClearance);
         std::printf("  generated and verified in %.3f s, written in %.3f s\n", generateSeconds, writeSeconds);
         const std::filesystem::path folder(directory);
         std::printf("  wrote %s\n  wrote %s\n", (folder / flexroute::scene::engineBayStlName).string().c_str(),

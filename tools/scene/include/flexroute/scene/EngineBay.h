@@ -48,6 +48,22 @@ namespace flexroute::scene
         Eigen::Vector3d direction;
     };
 
+    /** \brief A free corridor between the ports that the generator guarantees: the sampled C1 centre-line
+        of a route that obeys the hose's rules (bends of the min bend radius, straights of at least the min
+        straight length), from the start port to the goal port. */
+    struct SceneCorridor
+    {
+        /** \brief What the corridor is ("one bend, above the coolant pipe", ...). */
+        std::string name;
+        /** \brief The centre-line, sampled at most 2 mm apart, from the start port to the goal port. */
+        std::vector<Eigen::Vector3d> centreline;
+        /** \brief The centre-line distance to the mesh demanded beyond the port legs [mm] (hose radius + 2). */
+        double requiredClearance{0.0};
+        /** \brief The measured centre-line distance to the nearest triangle beyond the port legs (the first
+            and last portLegLength of arc length), capped at 50 mm. */
+        double clearance{0.0};
+    };
+
     /** \brief A generated engine bay: the mesh, its scenario text and what the generator verified. */
     struct EngineBayScene
     {
@@ -80,13 +96,8 @@ namespace flexroute::scene
         /** \brief The measured distance from the goal port and its leg to the nearest triangle, capped
             at 100 mm. */
         double goalClearance{0.0};
-        /** \brief A free corridor: a polyline from the end of the start leg to the start of the goal
-            leg that the generator keeps clear; a route exists near it. */
-        std::vector<Eigen::Vector3d> corridor;
-        /** \brief The clearance demanded along the corridor [mm]. */
-        double requiredCorridorClearance{0.0};
-        /** \brief The measured distance from the corridor to the nearest triangle, capped at 100 mm. */
-        double corridorClearance{0.0};
+        /** \brief The corridors the generator guarantees (see SceneCorridor), at least one. */
+        std::vector<SceneCorridor> corridors;
     };
 
     /** \brief The file name of the mesh, as the scenario refers to it (beside the scenario file). */
@@ -99,8 +110,8 @@ namespace flexroute::scene
         compressor as tessellated solids of revolution, frame rails, strut towers and the firewall,
         twenty existing hoses along smooth splines and a few hundred brackets and bolts. The same
         options give bit-identical output. Before returning it verifies by brute force over all
-        triangles that both ports and their first straight legs keep requiredPortClearance, that the
-        corridor keeps requiredCorridorClearance and that the bounds enclose every triangle.
+        triangles that both ports and their first straight legs keep requiredPortClearance, that every
+        corridor keeps its requiredClearance and that the bounds enclose every triangle.
         \throws flexroute::scene::SceneError if any of these checks fails (a generator bug). */
     EngineBayScene generateEngineBay(const EngineBayOptions &options);
 
