@@ -154,11 +154,12 @@ namespace flexroute
                 report(progress, "search", stats.heapExtractions, mu, started);
                 const SearchOutcome::Status status = runSearch(settings_.strategy, (1.0 + mu) * sweep_->optimum, mu);
                 excludedSomething = outcome.excludedInfinite > 0;
-                // The sweep's costs have no w_N: compare the route's cost without it.
+                // The sweep's costs have no w_N (its grid steps are straight): compare the route's
+                // cost without the w_N of its bends.
                 const double comparable =
                     status == SearchOutcome::Status::Found
                         ? outcome.cost - settings_.weights.segments *
-                                             static_cast<double>(roadmap_->buildRoute(outcome.steps).segmentCount())
+                                             static_cast<double>(roadmap_->buildRoute(outcome.steps).bendCount())
                         : 0.0;
                 if (status == SearchOutcome::Status::Found && settings_.exclusionRefinement &&
                     outcome.excludedFinite > 0 && comparable > (1.0 + mu) * sweep_->optimum)

@@ -48,7 +48,7 @@ namespace flexroute
         lowerBound_.resize(directions_.size());
         for (int d = 0; d < directions_.size(); ++d)
             for (const StencilEdge &edge : stencil_.edges(d))
-                lowerBound_[d].push_back(settings_.weights.length * edge.length + settings_.weights.segments);
+                lowerBound_[d].push_back(settings_.weights.length * edge.length + bendWeight(edge.segment));
     }
 
     std::uint32_t Roadmap::slot(std::uint64_t node)
@@ -115,10 +115,17 @@ namespace flexroute
 
     double Roadmap::segmentCost(const ConstructionSegment &segment) const
     {
-        double cost = settings_.weights.length * segment.length() + settings_.weights.segments;
+        double cost = settings_.weights.length * segment.length() + bendWeight(segment);
         if (settings_.weights.clearance > 0.0)
             cost += settings_.weights.clearance * area_ * clearanceIntegral(segment);
         return cost;
+    }
+
+    double Roadmap::bendWeight(const ConstructionSegment &segment) const
+    {
+        // A straight step continues a straight run (collinear steps merge into one construction
+        // segment), so only bends count towards N of Eq. 12.
+        return segment.isBend() ? settings_.weights.segments : 0.0;
     }
 
     bool Roadmap::insideBounds(const ConstructionSegment &segment) const

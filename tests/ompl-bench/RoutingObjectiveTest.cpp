@@ -1,6 +1,7 @@
 #include <cmath>
 #include <limits>
 #include <memory>
+#include <string>
 
 #include <gtest/gtest.h>
 #include <ompl/base/ScopedState.h>
@@ -50,17 +51,69 @@ namespace
     }
 }  // namespace
 
-TEST(RoutingObjective, StraightMotionCostsLengthPlusSegmentWeight)
+TEST(RoutingObjective, StraightMotionCostsItsLengthOnly)
 {
     Fixture f;
     RoutingObjective objective(f.si, weights(1.0, 0.0, 2.5), {}, 1.0, 1.0);
     const auto a = f.pose({0, 0, 0}, {1, 0, 0});
     const auto b = f.pose({100, 0, 0}, {1, 0, 0});
-    // One straight construction segment of 100 mm.
-    EXPECT_NEAR(objective.motionCost(a.get(), b.get()).value(), 100.0 + 2.5, 1e-9);
+    // One straight construction segment of 100 mm: a straight run has no bend, so no w_N.
+    EXPECT_NEAR(objective.motionCost(a.get(), b.get()).value(), 100.0, 1e-9);
     EXPECT_NEAR(objective.motionCostHeuristic(a.get(), b.get()).value(), 100.0, 1e-12);
     EXPECT_DOUBLE_EQ(objective.stateCost(a.get()).value(), 0.0);
     EXPECT_DOUBLE_EQ(objective.motionCost(a.get(), a.get()).value(), 0.0);
+}
+
+TEST(RoutingObjective, SegmentWeightIsChargedPerBend)
+{
+    Fixture f;
+    const auto a = f.pose({0, 0, 0}, {1, 0, 0});
+    // A quarter turn with its corner at (100, 0, 0): one bend of r = 20 (the only allowed radius), legs
+    // 100 − 20 and 60 − 20, arc 20·π/2.
+    const auto quarter = f.pose({100, 60, 0}, {0, 1, 0});
+    RoutingObjective withLength(f.si, weights(1.0, 0.0, 2.5), {}, 1.0, 1.0);
+    EXPECT_NEAR(withLength.motionCost(a.get(), quarter.get()).value(), 80.0 + 40.0 + 10.0 * M_PI + 2.5, 1e-9);
+    // With w_L = w_φ = 0 the cost is w_N times the bends alone: a parallel offset is the S-bend (bend,
+    // line, bend: three construction segments, two bends).
+    RoutingObjective bendsOnly(f.si, weights(0.0, 0.0, 2.5), {}, 1.0, 1.0);
+    EXPECT_NEAR(bendsOnly.motionCost(a.get(), quarter.get()).value(), 2.5, 1e-12);
+    const auto offset = f.pose({150, 40, 0}, {1, 0, 0});
+    ASSERT_EQ(f.space->steer(a.get(), offset.get()).count, 3);
+    EXPECT_NEAR(bendsOnly.motionCost(a.get(), offset.get()).value(), 5.0, 1e-12);
+
+    // A route of two collinear lines (50 + 30), a bend (no leg in, arc 20·π/2, leg out 10) and a line
+    // of 40: length 130 + 10π, one bend.
+    using flexroute::ConstructionSegment;
+    const flexroute::Route route({ConstructionSegment::line({0, 0, 0}, {1, 0, 0}, 50.0),
+                                  ConstructionSegment::line({50, 0, 0}, {1, 0, 0}, 30.0),
+                                  ConstructionSegment::bend({80, 0, 0}, {1, 0, 0}, {0, 1, 0}, 20.0, 0.0, 10.0),
+                                  ConstructionSegment::line({100, 30, 0}, {0, 1, 0}, 40.0)});
+    EXPECT_NEAR(withLength.routeCost(route), 130.0 + 10.0 * M_PI + 2.5, 1e-9);
+}
+
+TEST(RoutingObjective, GridRouterPathCostsWhatTheRouterReports)
+{
+    // wall-hole with a large w_N: the OMPL cost of the GridRouter's path (the steered motions between
+    // its corner poses) and routeCost of its route both equal the router's Eq. 12 cost.
+    flexroute::RoutingProblem problem =
+        flexroute::loadRoutingProblem(std::string(FLEXROUTE_SOURCE_DIR) + "/scenarios/wall-hole.yaml");
+    problem.scenario.routing.weights = weights(1.0, 0.0, 100.0);
+    problem = flexroute::makeRoutingProblem(problem.scenario, problem.world);
+    const auto registry = flexroute::PlannerRegistry::withDefaults();
+    const auto planner = registry.allocate("flexroute::GridRouter", problem);
+    problem.setup->setPlanner(planner);
+    ASSERT_EQ(problem.setup->solve(30.0), ompl::base::PlannerStatus::EXACT_SOLUTION);
+    // The route again, steered between consecutive path states (the planner's path reproduces it).
+    const ompl::geometric::PathGeometric &path = problem.setup->getSolutionPath();
+    flexroute::Route route;
+    for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+        route.append(problem.space->steer(path.getState(i), path.getState(i + 1)).toRoute());
+    ASSERT_GE(route.bendCount(), 2);  // the hole is off the axis
+    const double reported = std::stod(planner->getPlannerProgressProperties().at("best cost REAL")());
+    const double tolerance = 1e-5 * reported;  // std::to_string keeps six decimals
+    EXPECT_NEAR(reported, route.length() + 100.0 * route.bendCount(), tolerance);
+    EXPECT_NEAR(problem.objective->routeCost(route), reported, tolerance);
+    EXPECT_NEAR(path.cost(problem.objective).value(), reported, tolerance);
 }
 
 TEST(RoutingObjective, ClearanceTermIntegratesTheFieldTimesCrossSection)

@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <functional>
 #include <map>
 #include <queue>
 #include <string>
@@ -9,6 +10,9 @@
 #include "SyntheticScenes.h"
 #include "flexroute/planners/NominalRouter.h"
 #include "flexroute/planners/Roadmap.h"
+#include "flexroute/planners/WorldEnvironment.h"
+#include "flexroute/scenarios/ScenarioReader.h"
+#include "flexroute/scenarios/World.h"
 #include "flexroute/statespace/Errors.h"
 
 using namespace flexroute;
@@ -45,10 +49,35 @@ namespace
         return s;
     }
 
+    /** What a brute-force search found: the optimum and the bends and edges (construction segments,
+        port connections included) of one path that attains it. */
+    struct BruteForce
+    {
+        double cost{kInf};
+        int bends{0};
+        int edges{0};
+    };
+
+    /** The cost of one construction segment; the roadmap gives the clearance integral. */
+    using SegmentCost = std::function<double(const Roadmap &, const ConstructionSegment &)>;
+
+    /** Eq. 12 as docs/router.md reads it: w_L·length + w_φ·π·r²·∫φ ds, plus w_N when the segment is a
+        bend (a straight step only continues a straight run). */
+    double eq12(const RouterSettings &settings, const Roadmap &roadmap, const ConstructionSegment &segment)
+    {
+        double cost = settings.weights.length * segment.length() + (segment.isBend() ? settings.weights.segments : 0.0);
+        if (settings.weights.clearance > 0.0)
+            cost += settings.weights.clearance * 3.14159265358979323846 * settings.tubeRadius * settings.tubeRadius *
+                    roadmap.clearanceIntegral(segment);
+        return cost;
+    }
+
     /** Exhaustive Dijkstra over every node of V_p × V_D (dense arrays, std::priority_queue with lazy
-        deletion), edges computed directly from the stencil and the scene; only the port connections
-        are taken from a Roadmap built with the same settings. */
-    double bruteForceCost(const Scene &scene, const Ports &ports, const RouterSettings &settings)
+        deletion), edges computed directly from the stencil and the scene, each edge and port
+        connection costing the sum of \e segmentCost over its construction segments; only the
+        candidate port connections are taken from a Roadmap built with the same settings. */
+    BruteForce bruteForce(const Scene &scene, const Ports &ports, const RouterSettings &settings,
+                          const SegmentCost &segmentCost)
     {
         Roadmap roadmap(scene.environment(), ports.start, ports.goal, settings);
         roadmap.connectPorts();
@@ -58,17 +87,30 @@ namespace
         const std::size_t real = static_cast<std::size_t>(grid.pointCount()) * nd;
         const std::size_t startNode = real, goalNode = real + 1;
         std::vector<double> dist(real + 2, kInf);
+        std::vector<int> bends(real + 2, 0), edges(real + 2, 0);
         std::vector<char> done(real + 2, 0);
         using Item = std::pair<double, std::size_t>;
         std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
         dist[startNode] = 0.0;
         queue.push({0.0, startNode});
-        const auto relax = [&](std::size_t u, std::size_t v, double c) {
+        const auto relax = [&](std::size_t u, std::size_t v, double c, int b, int e) {
             if (dist[u] + c < dist[v])
             {
                 dist[v] = dist[u] + c;
+                bends[v] = bends[u] + b;
+                edges[v] = edges[u] + e;
                 queue.push({dist[v], v});
             }
+        };
+        const auto relaxPath = [&](std::size_t u, std::size_t v, const SteeredPath &path) {
+            double c = 0.0;
+            int b = 0;
+            for (int i = 0; i < path.count; ++i)
+            {
+                c += segmentCost(roadmap, path.segments[i]);
+                b += path.segments[i].isBend() ? 1 : 0;
+            }
+            relax(u, v, c, b, path.count);
         };
         while (!queue.empty())
         {
@@ -78,39 +120,47 @@ namespace
                 continue;
             done[u] = 1;
             if (u == goalNode)
-                return d;
+                return {d, bends[u], edges[u]};
             if (u == startNode)
             {
                 for (std::size_t i = 0; i < roadmap.startConnections().size(); ++i)
                     if (roadmap.startConnectionFree(static_cast<int>(i)))
-                        relax(u, static_cast<std::size_t>(roadmap.startConnections()[i].node),
-                              roadmap.startConnections()[i].cost);
+                        relaxPath(u, static_cast<std::size_t>(roadmap.startConnections()[i].node),
+                                  roadmap.startConnections()[i].path);
                 if (roadmap.directConnection())
-                    relax(u, goalNode, roadmap.directConnection()->cost);
+                    relaxPath(u, goalNode, roadmap.directConnection()->path);
                 continue;
             }
             const std::int64_t point = static_cast<std::int64_t>(u) / nd;
             const int dir = static_cast<int>(u % nd);
             const Eigen::Vector3i p = grid.coordinates(point);
-            const auto &edges = stencil.edges(dir);
-            for (std::size_t k = 0; k < edges.size(); ++k)
+            const auto &stencilEdges = stencil.edges(dir);
+            for (std::size_t k = 0; k < stencilEdges.size(); ++k)
             {
-                const Eigen::Vector3i q = p + edges[k].offset;
+                const Eigen::Vector3i q = p + stencilEdges[k].offset;
                 if (!grid.contains(q))
                     continue;
-                const ConstructionSegment segment = edges[k].segment.translated(grid.position(p));
+                const ConstructionSegment segment = stencilEdges[k].segment.translated(grid.position(p));
                 if (!grid.inBounds(segment.corner()) || !scene.segmentFree(segment))
                     continue;
-                const double cost = settings.weights.clearance > 0.0
-                                        ? roadmap.segmentCost(segment)
-                                        : settings.weights.length * segment.length() + settings.weights.segments;
-                relax(u, static_cast<std::size_t>(grid.index(q)) * nd + edges[k].dirOut, cost);
+                relax(u, static_cast<std::size_t>(grid.index(q)) * nd + stencilEdges[k].dirOut,
+                      segmentCost(roadmap, segment), segment.isBend() ? 1 : 0, 1);
             }
             const int j = roadmap.goalConnectionIndex(static_cast<std::uint64_t>(u));
             if (j >= 0 && roadmap.goalConnectionFree(j))
-                relax(u, goalNode, roadmap.goalConnections()[static_cast<std::size_t>(j)].cost);
+                relaxPath(u, goalNode, roadmap.goalConnections()[static_cast<std::size_t>(j)].path);
         }
-        return kInf;
+        return {};
+    }
+
+    /** The optimum of Eq. 12 on the explicit roadmap. */
+    double bruteForceCost(const Scene &scene, const Ports &ports, const RouterSettings &settings)
+    {
+        return bruteForce(scene, ports, settings,
+                          [&settings](const Roadmap &roadmap, const ConstructionSegment &segment) {
+                              return eq12(settings, roadmap, segment);
+                          })
+            .cost;
     }
 
     /** Checks a solved route against the ports, the rules, the scene and its reported cost. */
@@ -136,7 +186,7 @@ namespace
             for (const Eigen::Vector3d &p : {segment.start(), segment.corner(), segment.end()})
                 EXPECT_TRUE(scene.bounds.contains(p.cwiseMax(scene.bounds.min).cwiseMin(scene.bounds.max)) &&
                             (p - p.cwiseMax(scene.bounds.min).cwiseMin(scene.bounds.max)).norm() < 1e-9);
-            cost += settings.weights.length * segment.length() + settings.weights.segments;
+            cost += settings.weights.length * segment.length() + (segment.isBend() ? settings.weights.segments : 0.0);
         }
         if (settings.weights.clearance == 0.0)
         {
@@ -193,7 +243,12 @@ TEST_P(StrategyVsBruteForce, CostMatchesExhaustiveDijkstra)
         EXPECT_LE(result.cost, 1.1 * optimum);
     }
     EXPECT_GT(result.stats.heapExtractions, 0u);
-    EXPECT_GT(result.stats.edgesChecked, 0u);
+    // A route other than the direct port-to-port connection (tested while connecting the ports) used
+    // tested edges; in free space the direct straight is optimal and A* may take it testing none.
+    if (result.route.segmentCount() > 1)
+    {
+        EXPECT_GT(result.stats.edgesChecked, 0u);
+    }
 }
 
 namespace
@@ -260,6 +315,76 @@ TEST(NominalRouter, FreeSpaceStraightRouteIsTheSegment)
     EXPECT_EQ(result.route.bendCount(), 0);
 }
 
+TEST(NominalRouter, LargeSegmentWeightGivesTheFewestBendsNotTheFewestEdges)
+{
+    // Ports on the line y = z = 40, both heading +x, with a block on that line between them. A route
+    // with k bends has k + 1 straight legs between its corners; with one bend the directions at the
+    // ends differ, with two the middle leg joins two points of the line (so it is along ±x: no bend
+    // or a U-turn), so the fewest bends around the block are 3 (out, across, back).
+    const Scene scene = test::blockScene();
+    const Ports ports = onGridPorts();
+    RouterSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
+    settings.weights = RoutingWeights{1.0, 0.0, 1000.0};
+
+    // Fewest edges first, then fewest bends among those (bend weight 1e-3 < one edge): the roadmap's
+    // fewest-edge routes chain bends, since a bend edge spans several grid steps and a straight
+    // edge one.
+    const BruteForce fewestEdges = bruteForce(scene, ports, settings, [](const Roadmap &, const ConstructionSegment &c) {
+        return 1.0 + (c.isBend() ? 1e-3 : 0.0);
+    });
+    ASSERT_TRUE(std::isfinite(fewestEdges.cost));
+    EXPECT_GT(fewestEdges.bends, 3) << fewestEdges.edges << " edges";
+    ::testing::Test::RecordProperty("fewest_edges", fewestEdges.edges);
+    ::testing::Test::RecordProperty("fewest_edges_bends", fewestEdges.bends);
+
+    const BruteForce optimum = bruteForce(scene, ports, settings, [&settings](const Roadmap &r, const ConstructionSegment &c) {
+        return eq12(settings, r, c);
+    });
+    EXPECT_EQ(optimum.bends, 3);
+    for (const auto &[strategy, sweep] :
+         {std::pair{SearchStrategy::Dijkstra, false}, std::pair{SearchStrategy::BiDijkstra, false},
+          std::pair{SearchStrategy::AStarEuclid, false}, std::pair{SearchStrategy::AStarSweep, false},
+          std::pair{SearchStrategy::BiAStar, false}, std::pair{SearchStrategy::AStarSweep, true},
+          std::pair{SearchStrategy::BiAStar, true}})
+    {
+        settings.strategy = strategy;
+        settings.sweep = sweep;
+        NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
+        const RouterResult result = router.solve();
+        expectValidRoute(result, scene, ports, settings);
+        EXPECT_EQ(result.route.bendCount(), 3) << toString(strategy);
+        EXPECT_GT(static_cast<int>(result.route.segmentCount()), fewestEdges.edges) << toString(strategy);
+        if (admissible(strategy) && !sweep)
+        {
+            EXPECT_NEAR(result.cost, optimum.cost, 1e-9 * optimum.cost) << toString(strategy);
+        }
+        // w_N per bend, nothing per straight step.
+        EXPECT_NEAR(result.cost, result.route.length() + 3000.0, 1e-9 * result.cost) << toString(strategy);
+    }
+}
+
+TEST(NominalRouter, SegmentPriorityHasNoMoreBendsThanLengthPriorityOnThreeTori)
+{
+    const Scenario scenario = readScenario(std::string(FLEXROUTE_SOURCE_DIR) + "/scenarios/three-tori.yaml");
+    const std::shared_ptr<const World> world = World::build(scenario);
+    const auto route = [&](double segmentWeight) {
+        RouterSettings settings = RouterSettings::fromScenario(scenario);
+        settings.weights = RoutingWeights{1.0, 0.0, segmentWeight};
+        NominalRouter router(makeWorldEnvironment(world, scenario.component), scenario.start, scenario.goal, settings);
+        return router.solve();
+    };
+    const RouterResult length = route(0.0);
+    const RouterResult segments = route(1000.0);
+    ASSERT_TRUE(length.solved()) << length.message;
+    ASSERT_TRUE(segments.solved()) << segments.message;
+    EXPECT_LE(segments.route.bendCount(), length.route.bendCount());
+    EXPECT_GE(segments.route.length(), length.route.length());  // fewer bends, not a shorter route
+    EXPECT_NEAR(segments.cost, segments.route.length() + 1000.0 * segments.route.bendCount(), 1e-9 * segments.cost);
+    EXPECT_TRUE(world->isRouteFree(segments.route, scenario.component.radius, scenario.component.radius, 0.0));
+    ::testing::Test::RecordProperty("length_priority_bends", length.route.bendCount());
+    ::testing::Test::RecordProperty("segment_priority_bends", segments.route.bendCount());
+}
+
 TEST(NominalRouter, SealedGoalGivesNoRouteAfterFewExpansions)
 {
     const Scene scene = test::sealedScene();
@@ -318,7 +443,36 @@ TEST(Roadmap, ClearanceIntegralIsExactForQuadraticFields)
     const double expected = antiderivative(60.0) - antiderivative(10.0);
     EXPECT_NEAR(roadmap.clearanceIntegral(line), expected, 1e-9);
     const double area = 3.14159265358979323846 * 9.0;
-    EXPECT_NEAR(roadmap.segmentCost(line), 2.0 * 50.0 + 3.0 * area * expected + 5.0, 1e-9);
+    // A straight line continues a straight run: no w_N. A bend pays w_N once.
+    EXPECT_NEAR(roadmap.segmentCost(line), 2.0 * 50.0 + 3.0 * area * expected, 1e-9);
+    const ConstructionSegment bend = ConstructionSegment::bend({10, 5, 5}, {1, 0, 0}, {0, 1, 0}, 20.0, 3.0, 4.0);
+    const double arc = 3.0 + 10.0 * 3.14159265358979323846 + 4.0;  // legs + r·π/2
+    EXPECT_NEAR(roadmap.segmentCost(bend), 2.0 * arc + 3.0 * area * roadmap.clearanceIntegral(bend) + 5.0, 1e-9);
+}
+
+TEST(Roadmap, StencilLowerBoundChargesTheSegmentWeightOnBendsOnly)
+{
+    const Scene scene = test::freeScene();
+    RouterSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
+    settings.weights = RoutingWeights{2.0, 0.0, 7.0};
+    const Roadmap roadmap(scene.environment(), onGridPorts().start, onGridPorts().goal, settings);
+    int straights = 0, bends = 0;
+    for (int d = 0; d < roadmap.directions().size(); ++d)
+    {
+        const std::vector<StencilEdge> &edges = roadmap.stencil().edges(d);
+        for (std::size_t k = 0; k < edges.size(); ++k)
+        {
+            const ConstructionSegment &segment = edges[k].segment;
+            // The straight step of direction v is h·|v| long (v a primitive integer vector).
+            const double length =
+                segment.isBend() ? segment.length() : 10.0 * edges[k].offset.cast<double>().norm();
+            EXPECT_NEAR(roadmap.edgeLowerBound(d, static_cast<int>(k)), 2.0 * length + (segment.isBend() ? 7.0 : 0.0),
+                        1e-9);
+            (segment.isBend() ? bends : straights) += 1;
+        }
+    }
+    EXPECT_EQ(straights, 26);  // one straight step per direction of V_D (N_D = 1)
+    EXPECT_GT(bends, 0);
 }
 
 TEST(NominalRouter, LimitsAndCancellation)

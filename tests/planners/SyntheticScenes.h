@@ -92,6 +92,15 @@ namespace flexroute::test
         return scene;
     }
 
+    /** A block [76, 84] x [36, 44] x [36, 44] on the line y = z = 40 of the free box: the straight
+        route between ports on that line is blocked, every other corridor is open. */
+    inline Scene blockScene()
+    {
+        Scene scene = freeScene();
+        scene.boxes.push_back({{76, 36, 36}, {84, 44, 44}});
+        return scene;
+    }
+
     /** A closed box shell (2 thick) around [80, 110] x [25, 55] x [25, 55]. */
     inline Scene sealedScene()
     {

@@ -183,6 +183,24 @@ TEST(VerifyRoute, LieInReportedLengthIsCaught)
     EXPECT_NEAR(v->actual - v->required, 0.5, 1e-9);
 }
 
+TEST(VerifyRoute, CostBelowLengthPlusBendWeightIsCaught)
+{
+    // Eq. 12 with w_L = 1, w_N = 10: a route of length L with 3 bends costs at least L + 30.
+    Fixture f;
+    Scenario scenario = f.scenario;
+    scenario.routing.weights.segments = 10.0;
+    const double length = f.route.length();
+    f.json["nominal"]["cost"] = length + 30.0;
+    EXPECT_TRUE(check(verifyRoute(scenario, *f.world, f.json), "figures")->passed);
+    f.json["nominal"]["cost"] = length + 25.0;  // above w_L·L, below w_L·L + w_N·bends
+    const VerificationReport report = verifyRoute(scenario, *f.world, f.json);
+    expectOnlyFailing(report, {"figures"});
+    const RouteViolation *v = firstViolation(report, "figures");
+    ASSERT_NE(v, nullptr);
+    EXPECT_EQ(v->where, "nominal.cost");
+    EXPECT_NEAR(v->required, length + 30.0, 1e-9);
+}
+
 TEST(VerifyRoute, OtherLiesAreCaught)
 {
     Fixture f;

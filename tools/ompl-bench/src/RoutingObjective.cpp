@@ -57,7 +57,7 @@ namespace flexroute
             const auto *goalState = dynamic_cast<const ompl::base::GoalState *>(goal);
             return goalState != nullptr ? motionCostHeuristic(state, goalState->getState()) : identityCost();
         });
-        description_ = "Routing cost (w_L length + w_phi A int phi ds + w_N segments)";
+        description_ = "Routing cost (w_L length + w_phi A int phi ds + w_N bends)";
     }
 
     ompl::base::Cost RoutingObjective::stateCost(const ompl::base::State * /*s*/) const
@@ -72,7 +72,10 @@ namespace flexroute
             return infiniteCost();
         if (path.kind == SteeredPath::Kind::Identity)
             return identityCost();
-        double cost = weights_.length * path.length + weights_.segments * path.count;
+        int bends = 0;
+        for (int i = 0; i < path.count; ++i)
+            bends += path.segments[i].isBend() ? 1 : 0;
+        double cost = weights_.length * path.length + weights_.segments * bends;
         if (weights_.clearance > 0.0)
             cost += weights_.clearance * crossSection_ * clearanceIntegral(path.toRoute());
         return ompl::base::Cost(cost);
@@ -95,7 +98,7 @@ namespace flexroute
 
     double RoutingObjective::routeCost(const Route &route) const
     {
-        double cost = weights_.length * route.length() + weights_.segments * static_cast<double>(route.segmentCount());
+        double cost = weights_.length * route.length() + weights_.segments * static_cast<double>(route.bendCount());
         if (weights_.clearance > 0.0)
             cost += weights_.clearance * crossSection_ * clearanceIntegral(route);
         return cost;

@@ -501,12 +501,16 @@ namespace flexroute
                 if (!nominal.contains("cost") || !nominal["cost"].is_number())
                     return;
                 const double cost = nominal["cost"].get<double>();
-                const double bound = scenario_.routing.weights.length * report_.length;
+                // Eq. 12 with N = the number of bends (docs/router.md): w_L·length + w_N·bends plus a
+                // clearance term >= 0.
+                const RoutingWeights &w = scenario_.routing.weights;
+                const double bound = w.length * report_.length + w.segments * static_cast<double>(report_.arcCount);
                 if (cost < bound - tol_.figure * std::max(1.0, bound))
                     out_.fail("figures", "nominal.cost", cost, bound,
-                              "reported " + general(cost) + " < w_L * length = " + general(bound) + " (Eq. 12 lower bound)");
-                out_.note("nominal.cost: only the lower bound w_L * length was checked (the clearance term uses the "
-                          "router's distance field)");
+                              "reported " + general(cost) + " < w_L * length + w_N * bends = " + general(bound) +
+                                  " (Eq. 12 lower bound)");
+                out_.note("nominal.cost: only the lower bound w_L * length + w_N * bends was checked (the clearance "
+                          "term uses the router's distance field)");
             }
 
             void checkSamples()

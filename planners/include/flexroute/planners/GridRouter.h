@@ -79,7 +79,7 @@ namespace flexroute
         /** \brief w_φ >= 0 (needs an environment with clearanceCost). */
         void setClearanceWeight(double w) { settings_.weights.clearance = w; }
         double getClearanceWeight() const { return settings_.weights.clearance; }
-        /** \brief w_N >= 0 per construction segment. */
+        /** \brief w_N >= 0 per bend (a straight step costs no w_N; docs/router.md). */
         void setSegmentWeight(double w) { settings_.weights.segments = w; }
         double getSegmentWeight() const { return settings_.weights.segments; }
         /** \brief First μ of Algorithm 1 (>= 0). */

@@ -57,9 +57,13 @@ namespace flexroute
         is tested against the world only when a search first needs it. The direct start-goal
         steering is a connection too.
 
-        Edge cost (Eq. 12): w_L·length + w_φ·A·∫φ ds + w_N per construction segment, with A = π·radius²
+        Edge cost (Eq. 12): w_L·length + w_φ·A·∫φ ds + w_N if the edge is a bend, with A = π·radius²
         the tube's cross-section (the volume integral of φ over the tube approximated by A times the
-        centre-line integral) and ∫φ ds by composite Simpson with step clearanceStep.
+        centre-line integral) and ∫φ ds by composite Simpson with step clearanceStep. N of Eq. 12
+        counts the route's construction segments after collinear straight steps are merged into
+        their neighbours, i.e. its bends: a straight grid step only continues a straight run and
+        costs no w_N (charging it would make w_N a length penalty quantised to grid steps). The same
+        holds for the port connections: w_N per bend of the steered path.
 
         Not thread-safe: one search at a time. */
     class Roadmap
@@ -114,8 +118,8 @@ namespace flexroute
         /** \brief Cost of stencil edge \e k placed at the node of real slot \e slot; +inf when it leaves
             the bounds or collides. Cached. */
         double edgeCost(std::uint32_t slot, int k);
-        /** \brief w_L·length + w_N of stencil edge \e k of direction \e direction: a lower bound of
-            edgeCost that needs no geometry. */
+        /** \brief w_L·length (+ w_N for a bend) of stencil edge \e k of direction \e direction: a
+            lower bound of edgeCost that needs no geometry. */
         double edgeLowerBound(int direction, int k) const { return lowerBound_[direction][k]; }
         /** \brief Stencil edge \e k placed at \e node. */
         ConstructionSegment placedEdge(std::uint64_t node, int k) const;
@@ -140,8 +144,11 @@ namespace flexroute
         /** \brief Index of the goal connection from \e node, or -1. */
         int goalConnectionIndex(std::uint64_t node) const { return connectionIndex(goalIndex_, node); }
 
-        /** \brief Eq. 12 of one construction segment: w_L·length + w_φ·A·∫φ ds + w_N. */
+        /** \brief Eq. 12 of one construction segment: w_L·length + w_φ·A·∫φ ds, + w_N when it is a
+            bend (see the class comment). */
         double segmentCost(const ConstructionSegment &segment) const;
+        /** \brief The w_N share of segmentCost: w_N for a bend, 0 for a straight line. */
+        double bendWeight(const ConstructionSegment &segment) const;
         /** \brief ∫φ ds along the segment (composite Simpson). */
         double clearanceIntegral(const ConstructionSegment &segment) const;
         /** \brief True when the whole centre-line of \e segment is inside the bounds (it lies in the

@@ -18,8 +18,10 @@ namespace flexroute
         The cost of the motion from a to b (the route Steering builds between them) is
         w_L·L + w_φ·A·∫φ(c(s)) ds + w_N·n, with L the route length, A = π·radius² the component's
         cross-section, φ the clearance cost field (e.g. World::clearanceCost), integrated by the
-        trapezoidal rule at a step of at most \e quadratureStep, and n the number of construction
-        segments of the steered motion. An unconnected pair costs +inf. The state cost is 0 and the
+        trapezoidal rule at a step of at most \e quadratureStep, and n the number of bends of the
+        steered motion (N of Eq. 12 read as the grid router reads it: straight lines continue a
+        straight run and cost no w_N, so that a route costs the same here and in NominalRouter,
+        docs/router.md). An unconnected pair costs +inf. The state cost is 0 and the
         motion-cost heuristic w_L·|p_b − p_a| is admissible (no route is shorter than the chord); the
         cost-to-go of a GoalState is that heuristic to the goal state.
         allocInformedStateSampler() returns a RejectionInfSampler (OMPL's default throws for a custom
@@ -52,7 +54,7 @@ namespace flexroute
         ompl::base::InformedSamplerPtr allocInformedStateSampler(const ompl::base::ProblemDefinitionPtr &probDefn,
                                                                  unsigned int maxNumberCalls) const override;
 
-        /** \brief The cost of a route: w_L·length + w_φ·A·∫φ ds + w_N·segment count. */
+        /** \brief The cost of a route: w_L·length + w_φ·A·∫φ ds + w_N·bend count. */
         double routeCost(const Route &route) const;
 
         const RoutingWeights &weights() const { return weights_; }

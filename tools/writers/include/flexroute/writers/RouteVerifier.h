@@ -72,7 +72,9 @@ namespace flexroute
         centre-line inside World::bounds(), and the reported figures (length, min_bend_radius,
         min_straight_length, min_clearance, bends, the samples' s, positions, tangents and
         clearances; for `refined`: its samples' clearances, min_clearance, min_bend_radius, length,
-        end positions and `feasible`) equal to the recomputed ones.
+        end positions and `feasible`) equal to the recomputed ones; `nominal.cost` at least
+        w_L·length + w_N·bends with the scenario's weights (Eq. 12 without its clearance term, N the
+        number of bends as docs/router.md reads it).
         \throws InvalidArgument naming the key when the JSON lacks a required key or holds a value of
         the wrong type (a structurally broken file, not a broken route), or when a tolerance is not
         positive. A route with status other than "solved" is reported as a violation. */
