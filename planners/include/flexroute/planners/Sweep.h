@@ -38,8 +38,9 @@ namespace flexroute
         (an edge joins a point to each of its 26 neighbours when the straight tube between them is
         free) from p_S and from p_G, run in two threads, giving π_S, π_G and π_SG.
 
-        Edge cost: w_L·length + w_φ·A·∫φ ds, the roadmap's Eq. 12 without the per-segment w_N (which
-        would make the fields count grid steps rather than construction segments). A port off the
+        Edge cost: w_L·length + w_φ·A·∫φ ds, the roadmap's Eq. 12 without its per-bend w_N (a
+        straight grid edge has no bend, and a field of bend counts would not bound the roadmap's
+        cost-to-go any better). A port off the
         grid is joined by straight segments to the (up to 8) corners of its grid cell. The two
         threads share one validity cache of the grid edges (atomic bit masks), so each grid edge is
         tested at most about once. With RoutingEnvironment::coarseDistance, an edge whose two ends
