@@ -1,6 +1,7 @@
 #include "flexroute/scenarios/MeshLoader.h"
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -63,13 +64,19 @@ namespace flexroute
                 appendNode(scene, *node.mChildren[c], transform, out, path, keyPath);
         }
 
-        /** True for a file that starts like a PLY but has no end_header line: assimp 5.2's PLY reader
-            never returns on one (found by tests/fuzz/mesh_loader_fuzzer), so it must not see it. */
+        /** True for a file that starts like a PLY (assimp takes "ply" in any case) but has no
+            end_header line: assimp 5.2's PLY reader never returns on one (found by
+            tests/fuzz/mesh_loader_fuzzer), so it must not see it. */
         bool isPlyWithoutEndHeader(const std::string &path)
         {
             std::ifstream in(path, std::ios::binary);
             std::string line;
-            if (!std::getline(in, line) || line.compare(0, 3, "ply") != 0)
+            if (!std::getline(in, line) || line.size() < 3)
+                return false;
+            std::string magic = line.substr(0, 3);
+            std::transform(magic.begin(), magic.end(), magic.begin(),
+                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+            if (magic != "ply")
                 return false;
             while (std::getline(in, line))
             {
