@@ -16,7 +16,7 @@ function(flexroute_test_folder folder)
 endfunction()
 
 flexroute_test_folder(statespace flexroute::statespace)
-flexroute_test_folder(scenarios flexroute::scenarios fcl)
+flexroute_test_folder(scenarios flexroute::scenarios fcl assimp::assimp)
 if(TARGET flexroute_planners)
   flexroute_test_folder(planners flexroute::planners)
 endif()

@@ -15,6 +15,7 @@
 #include "flexroute/scenarios/ScenarioError.h"
 
 #include "OffReader.h"
+#include "PlyReader.h"
 
 namespace flexroute
 {
@@ -62,31 +63,6 @@ namespace flexroute
             }
             for (unsigned c = 0; c < node.mNumChildren; ++c)
                 appendNode(scene, *node.mChildren[c], transform, out, path, keyPath);
-        }
-
-        /** True for a file that starts like a PLY (assimp takes "ply" in any case) but has no
-            end_header line: assimp 5.2's PLY reader never returns on one (found by
-            tests/fuzz/mesh_loader_fuzzer), so it must not see it. */
-        bool isPlyWithoutEndHeader(const std::string &path)
-        {
-            std::ifstream in(path, std::ios::binary);
-            std::string line;
-            if (!std::getline(in, line) || line.size() < 3)
-                return false;
-            std::string magic = line.substr(0, 3);
-            std::transform(magic.begin(), magic.end(), magic.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            if (magic != "ply")
-                return false;
-            while (std::getline(in, line))
-            {
-                const std::size_t start = line.find_first_not_of(" \t");
-                const std::size_t end = start == std::string::npos ? start : start + 10;
-                if (start != std::string::npos && line.compare(start, 10, "end_header") == 0 &&
-                    (end >= line.size() || line.find_first_not_of(" \t\r", end) == std::string::npos))
-                    return false;
-            }
-            return true;
         }
     }  // namespace
 
@@ -141,8 +117,6 @@ namespace flexroute
 
     TriangleMesh MeshLoader::readWithAssimp(const std::string &path, const std::string &keyPath)
     {
-        if (isPlyWithoutEndHeader(path))
-            throw fileError(keyPath, "cannot load mesh file '" + path + "': its PLY header has no end_header line");
         Assimp::Importer importer;
         const aiScene *scene = importer.ReadFile(path, 0);
         if (scene == nullptr || scene->mRootNode == nullptr)
@@ -175,6 +149,7 @@ namespace flexroute
             throw fileError(keyPath, "mesh file '" + path + "' does not exist or is not a regular file");
         TriangleMesh mesh = isBinaryStl(path)       ? readBinaryStl(path, keyPath)
                             : OffReader::isOff(path) ? OffReader::read(path, keyPath)
+                            : PlyReader::isPly(path) ? PlyReader::read(path, keyPath)
                                                      : readWithAssimp(path, keyPath);
         dropDegenerateTriangles(mesh);
         if (mesh.triangles.empty())

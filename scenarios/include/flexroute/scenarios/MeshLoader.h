@@ -13,8 +13,9 @@ namespace flexroute
 
         A binary STL is read directly (one pass over the file, no vertex welding), which is several
         times faster than assimp's importer for the million-triangle scenes of an engine bay. OFF
-        files are read directly too (assimp 5.2's OFF importer reads past its buffers on truncated
-        files). Every other file goes through assimp without post-processing: polygons become fans
+        and PLY files are read directly too: assimp 5.2's importers for them read past their
+        buffers, hang, abort or exhaust memory on malformed files (found by fuzzing). Every other
+        file goes through assimp without post-processing: polygons become fans
         here, points and lines are ignored, and the node hierarchy's transforms are applied (glTF
         scenes place their meshes by nodes). Duplicate vertices are kept (harmless); zero-area
         triangles (|(b-a)×(c-a)| <= 1e-12 · longest edge², which includes repeated corners) are dropped. */
