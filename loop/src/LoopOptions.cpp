@@ -42,6 +42,6 @@ namespace flexroute
         constexpr std::size_t kStateBytes = 56;
         constexpr std::size_t kOtherBytes = 5 * 1024;
         const std::size_t perElement = 2 * (static_cast<std::size_t>(archiveSize) * kStateBytes + kOtherBytes);
-        return static_cast<std::size_t>(elements + 1) * perElement;
+        return (static_cast<std::size_t>(elements) + 1) * perElement;
     }
 }  // namespace flexroute

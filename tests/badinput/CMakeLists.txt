@@ -3,7 +3,8 @@
 #    against the stage (reader / world / later) and message substring the manifest gives;
 #  - badinput.<case> (one ctest per line, when the flexroute CLI exists): `flexroute route <case>
 #    -o <fresh dir>` within 5 s, with the expected exit status, message substring, and no partial
-#    output (nothing at all for exit 2).
+#    output (nothing at all for exit 2). The sanitized build (FLEXROUTE_SANITIZE) runs several
+#    times slower, so there the limit is 20 s: the same bound on a 4x slower program.
 set(FLEXROUTE_BADINPUT_MANIFEST ${CMAKE_CURRENT_SOURCE_DIR}/manifest.tsv)
 set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${FLEXROUTE_BADINPUT_MANIFEST})
 
@@ -17,6 +18,10 @@ flexroute_compile_options(test_badinput)
 gtest_discover_tests(test_badinput DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
 if(TARGET flexroute)
+  set(time_limit 5)
+  if(FLEXROUTE_SANITIZE)
+    set(time_limit 20)
+  endif()
   file(STRINGS ${FLEXROUTE_BADINPUT_MANIFEST} manifest_lines)
   foreach(line IN LISTS manifest_lines)
     if(line MATCHES "^#" OR line STREQUAL "")
@@ -38,6 +43,7 @@ if(TARGET flexroute)
         -DEXPECTED_EXIT=${expected_exit}
         -DEXPECTED_MESSAGE=${expected_message}
         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/${case_id}
+        -DTIME_LIMIT=${time_limit}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBadInput.cmake)
     set_tests_properties(badinput.${case_file} PROPERTIES TIMEOUT 30 LABELS badinput)
   endforeach()

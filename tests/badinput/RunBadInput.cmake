@@ -1,5 +1,6 @@
-# cmake -DFLEXROUTE=<exe> -DSCENARIO=<file> -DEXPECTED_EXIT=<n> -DEXPECTED_MESSAGE=<text> -DWORK_DIR=<dir> -P RunBadInput.cmake
-# Runs `flexroute route SCENARIO -o WORK_DIR/out` (5 s limit) in a fresh WORK_DIR and checks the exit
+# cmake -DFLEXROUTE=<exe> -DSCENARIO=<file> -DEXPECTED_EXIT=<n> -DEXPECTED_MESSAGE=<text> -DWORK_DIR=<dir>
+#       [-DTIME_LIMIT=<s>] -P RunBadInput.cmake
+# Runs `flexroute route SCENARIO -o WORK_DIR/out` (TIME_LIMIT s, default 5) in a fresh WORK_DIR and checks the exit
 # status, that the message contains EXPECTED_MESSAGE (stderr for exit 2, stdout + stderr otherwise),
 # that exit 2 leaves no output directory content at all, and that no run leaves a partial file.
 foreach(var FLEXROUTE SCENARIO EXPECTED_EXIT EXPECTED_MESSAGE WORK_DIR)
@@ -7,6 +8,9 @@ foreach(var FLEXROUTE SCENARIO EXPECTED_EXIT EXPECTED_MESSAGE WORK_DIR)
     message(FATAL_ERROR "RunBadInput.cmake: -D${var}= is required")
   endif()
 endforeach()
+if(NOT DEFINED TIME_LIMIT)
+  set(TIME_LIMIT 5)
+endif()
 file(REMOVE_RECURSE ${WORK_DIR})
 file(MAKE_DIRECTORY ${WORK_DIR})
 set(out_dir ${WORK_DIR}/out)
@@ -15,7 +19,7 @@ execute_process(
   RESULT_VARIABLE status
   OUTPUT_VARIABLE out
   ERROR_VARIABLE err
-  TIMEOUT 5)
+  TIMEOUT ${TIME_LIMIT})
 set(problems "")
 if(NOT status STREQUAL EXPECTED_EXIT)
   string(APPEND problems "exit status '${status}', expected ${EXPECTED_EXIT}\n")

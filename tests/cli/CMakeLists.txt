@@ -38,3 +38,12 @@ if(TARGET flexroute)
             ${CMAKE_CURRENT_BINARY_DIR}/engine-bay-priorities 40)
   set_tests_properties(cli.engine_bay_priorities PROPERTIES TIMEOUT 600)
 endif()
+
+# The sanitized build (FLEXROUTE_SANITIZE) runs several times slower: FLEXROUTE_SANITIZED=1 tells the
+# scripts to route once instead of three times (determinism is the Release suite's check) and to
+# widen their time limits (they say how). COST makes a fresh ctest start these long tests first
+# instead of leaving them as a serial tail.
+if(FLEXROUTE_SANITIZE)
+  get_property(cli_tests DIRECTORY PROPERTY TESTS)
+  set_tests_properties(${cli_tests} PROPERTIES ENVIRONMENT FLEXROUTE_SANITIZED=1 COST 100)
+endif()

@@ -27,11 +27,14 @@ import sys
 import threading
 import time
 
-MAX_LATENCY = 2.0        # seconds from the signal to the exit
-STAGE_TIMEOUT = 120.0    # seconds to wait for a progress line
-REFINE_LIMIT = 0.5       # --refine-time-limit of the time-limit case
-REFINE_SLACK = 0.3       # what stats.time.refine may exceed it by
-WALL_SLACK = 5.0         # world, routing and writing around it (about 0.3 s in Release)
+# The sanitizer build (FLEXROUTE_SANITIZED=1, about 5x slower) multiplies every time below by
+# SLOWDOWN, so that the cold solve still fits in the refinement limit and the limit still bites.
+SLOWDOWN = 5.0 if os.environ.get("FLEXROUTE_SANITIZED") == "1" else 1.0
+MAX_LATENCY = 2.0 * SLOWDOWN        # seconds from the signal to the exit
+STAGE_TIMEOUT = 120.0 * SLOWDOWN    # seconds to wait for a progress line
+REFINE_LIMIT = 0.5 * SLOWDOWN       # --refine-time-limit of the time-limit case
+REFINE_SLACK = 0.3 * SLOWDOWN       # what stats.time.refine may exceed it by
+WALL_SLACK = 5.0 * SLOWDOWN         # world, routing and writing around it (about 0.3 s in Release)
 SOURCE_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
 THREE_TORI = os.path.join(SOURCE_DIR, "scenarios", "three-tori.yaml")
 

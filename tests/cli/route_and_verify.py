@@ -5,7 +5,10 @@ apart from the values of its "time" objects over three runs, with --threads 1, -
 --threads 2 again.
 
 usage: route_and_verify.py FLEXROUTE SCENARIO EXPECTED_EXIT WORKDIR
-SCENARIO 'engine-bay' is generated first with `flexroute make-scene engine-bay --seed 1`."""
+SCENARIO 'engine-bay' is generated first with `flexroute make-scene engine-bay --seed 1`.
+With FLEXROUTE_SANITIZED=1 (the sanitizer build, several times slower) it routes once, with
+--threads 2, and checks the exit status, the verification and the no-route report only: the
+determinism comparison is left to the Release suite."""
 import json
 import os
 import re
@@ -43,8 +46,10 @@ def main():
             fail("make-scene exited %d: %s" % (code, err))
         scenario = workdir + "/bay/engine-bay.yaml"
 
+    sanitized = os.environ.get("FLEXROUTE_SANITIZED") == "1"
+    attempts = (("first", 2),) if sanitized else (("first", 1), ("second", 2), ("third", 2))
     texts = []
-    for attempt, threads in (("first", 1), ("second", 2), ("third", 2)):
+    for attempt, threads in attempts:
         out_dir = os.path.join(workdir, attempt)
         code, out, err = run([flexroute, "route", scenario, "-o", out_dir, "--quiet", "--threads", str(threads)])
         print("[--threads %d] %s" % (threads, out.strip()))
@@ -62,6 +67,9 @@ def main():
     else:
         if first["status"] != "no_route" or not first["message"]:
             fail("expected status no_route with a message, got %r / %r" % (first["status"], first["message"]))
+    if sanitized:
+        print("PASS (sanitized build: one run, no determinism comparison)")
+        return
     if TIME_OBJECT.search(texts[0]) is None:
         fail("route.json has no \"time\" object: the timing filter of this test is out of date")
     reference = without_timings(texts[0])

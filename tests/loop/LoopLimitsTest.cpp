@@ -19,6 +19,13 @@ namespace flexroute
     namespace
     {
         using Clock = std::chrono::steady_clock;
+        // The sanitized build (FLEXROUTE_SANITIZED) runs about 5x slower; the slack that covers the
+        // work around a limit (world, routing, writing the result) is 5x wider there.
+#ifdef FLEXROUTE_SANITIZED
+        constexpr double kSlowdown = 5.0;
+#else
+        constexpr double kSlowdown = 1.0;
+#endif
 
         double secondsSince(Clock::time_point start)
         {
@@ -56,7 +63,7 @@ namespace flexroute
         EXPECT_EQ(result.status, LoopStatus::TimeLimit) << result.message;
         EXPECT_TRUE(contains(result.message, "refinement time limit of 0.5 s ran out in pass 0")) << result.message;
         EXPECT_LT(result.timings.refine, 0.5 + 0.25);
-        EXPECT_LT(elapsed, result.timings.route + 0.5 + 0.5);
+        EXPECT_LT(elapsed, result.timings.route + 0.5 + 0.5 * kSlowdown);
         ASSERT_TRUE(result.router.solved());
         ASSERT_EQ(result.iterations.size(), 1u);
         EXPECT_EQ(result.feedbackIterations, 0);

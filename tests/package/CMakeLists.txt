@@ -6,7 +6,15 @@ if(TARGET flexroute-bench)
   set_tests_properties(ompl_bench.short_benchmark_all_planners PROPERTIES TIMEOUT 120)
 endif()
 
+# The sanitized build (FLEXROUTE_SANITIZE) builds the consumer with the same -fsanitize flags and,
+# running several times slower, gives its RRTConnect solve 100 s instead of 20 s (it stops at the
+# first solution).
+set(consumer_seconds 20)
+if(FLEXROUTE_SANITIZE)
+  set(consumer_seconds 100)
+endif()
 add_test(NAME package.consumer_builds_and_solves
   COMMAND ${CMAKE_COMMAND} -DBINARY_DIR=${PROJECT_BINARY_DIR} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
-          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
+          -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/consumer "-DCONSUMER_CXX_FLAGS=${FLEXROUTE_SANITIZER_FLAGS_STRING}"
+          -DCONSUMER_SECONDS=${consumer_seconds} -P ${CMAKE_CURRENT_SOURCE_DIR}/consumer.cmake)
 set_tests_properties(package.consumer_builds_and_solves PROPERTIES TIMEOUT 600)

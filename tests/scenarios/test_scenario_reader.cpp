@@ -13,6 +13,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
 
@@ -51,17 +52,27 @@ goal:
 
     std::string libraryDir() { return std::string(FLEXROUTE_SOURCE_DIR) + "/scenarios"; }
 
-    /** A scratch folder of this test program, created fresh. */
+    /** A scratch folder of this test process, created fresh (per process: ctest -j runs several
+        of these tests at once, and one must not remove the folder another is reading). */
     fs::path scratchDir()
     {
         static const fs::path dir = [] {
-            const fs::path path = fs::path(FLEXROUTE_BINARY_DIR) / "test_scenario_reader_scratch";
+            const fs::path path =
+                fs::path(FLEXROUTE_BINARY_DIR) / ("test_scenario_reader_scratch_" + std::to_string(::getpid()));
             fs::remove_all(path);
             fs::create_directories(path / "parts");
             std::ofstream(path / "parts" / "part.stl") << "solid p\nendsolid p\n";
             fs::create_directories(path / "parts" / "folder.stl");
             return path;
         }();
+        static const struct RemoveAtExit
+        {
+            ~RemoveAtExit()
+            {
+                std::error_code ignored;
+                fs::remove_all(dir, ignored);
+            }
+        } removeAtExit;
         return dir;
     }
 

@@ -1,7 +1,8 @@
 // The swept-tube test against an independent reference: the exact minimum centre-line distance to
 // all obstacles, found by Lipschitz branch and bound on textbook distance formulas (meshes by
-// brute force). At least 100,000 random lines and arcs near every obstacle type, with tube radii
-// chosen around each piece's true clearance so that the tolerance band is exercised.
+// brute force). At least 100,000 random lines and arcs near every obstacle type (10,000 in the
+// sanitized build), with tube radii chosen around each piece's true clearance so that the
+// tolerance band is exercised.
 
 #include <cstdio>
 #include <filesystem>
@@ -172,15 +173,23 @@ namespace
     }
 }  // namespace
 
+// The sanitized build (FLEXROUTE_SANITIZED, about 5x slower) checks the same assertions on a tenth
+// of the random cases.
+#ifdef FLEXROUTE_SANITIZED
+constexpr int kSampleDivisor = 10;
+#else
+constexpr int kSampleDivisor = 1;
+#endif
+
 TEST(WorldTube, NoFalseFreeAndFalseCollisionsOnlyWithinTolerance)
 {
-    checkTubeCases(MeshBvhType::Exact, 100000, 12345);
+    checkTubeCases(MeshBvhType::Exact, 100000 / kSampleDivisor, 12345);
 }
 
 TEST(WorldTube, FclNarrowPhasesAreConservativeToo)
 {
-    checkTubeCases(MeshBvhType::FclAabb, 10000, 777);
-    checkTubeCases(MeshBvhType::FclObbrss, 10000, 778);
+    checkTubeCases(MeshBvhType::FclAabb, 10000 / kSampleDivisor, 777);
+    checkTubeCases(MeshBvhType::FclObbrss, 10000 / kSampleDivisor, 778);
 }
 
 TEST(WorldTube, DistanceAlongPiecesMatchesReference)

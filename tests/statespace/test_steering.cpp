@@ -19,6 +19,13 @@ using flexroute::Steering;
 namespace
 {
     constexpr double kPi = 3.14159265358979323846;
+    // The sanitized build (FLEXROUTE_SANITIZED, about 5x slower) checks the same assertions on a
+    // fifth of the random pairs in the two heaviest tests (the thresholds scale with the count).
+#ifdef FLEXROUTE_SANITIZED
+    constexpr int kSampleDivisor = 5;
+#else
+    constexpr int kSampleDivisor = 1;
+#endif
 
     Eigen::Vector3d randomUnit(std::mt19937_64 &rng)
     {
@@ -247,7 +254,7 @@ TEST(Steering, RandomPairsAreValidAndMostlyConnected)
     const ManufacturingRules rules(40.0, 10.0, {40.0, 60.0});
     Steering steering(rules);
     std::mt19937_64 rng(20260512);
-    const int pairs = 10000;
+    const int pairs = 10000 / kSampleDivisor;
     int connected = 0;
     for (int i = 0; i < pairs; ++i)
     {
@@ -305,7 +312,8 @@ TEST(Steering, TwoBendMatchesBruteForce)
     std::mt19937_64 rng(99);
     int compared = 0, matching = 0;
     double worstRatio = 0.0;
-    for (int i = 0; i < 300; ++i)
+    const int pairs = 300 / kSampleDivisor;
+    for (int i = 0; i < pairs; ++i)
     {
         const Pose a = Pose::make(randomPoint(rng, 200.0), randomUnit(rng));
         const Pose b = Pose::make(randomPoint(rng, 200.0), randomUnit(rng));
@@ -325,7 +333,7 @@ TEST(Steering, TwoBendMatchesBruteForce)
     }
     std::printf("[ info ] general two-bend pairs no longer than brute force: %d / %d, worst ratio %.5f\n", matching,
                 compared, worstRatio);
-    EXPECT_GT(compared, 250);
+    EXPECT_GT(compared, 250 / kSampleDivisor);
     EXPECT_GE(matching, 0.98 * compared);
 }
 
