@@ -165,7 +165,7 @@ namespace flexroute
                     return false;
                 const std::size_t end = std::min(text_.find('\n', offset_), text_.size());
                 line = text_.substr(offset_, end - offset_);
-                offset_ = end + 1;
+                offset_ = std::min(end + 1, text_.size());  // a last line may lack its '\n'
                 ++lineNumber_;
                 return true;
             }

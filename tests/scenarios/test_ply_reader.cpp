@@ -178,6 +178,8 @@ TEST(PlyReader, MalformedFilesNameTheProblem)
     };
     const Case cases[] = {
         {"no-end-header.ply", header + "element vertex 1\nproperty float x\n", "has no end_header line"},
+        {"header-at-eof.ply", header + std::string(kTetrahedronHeader, std::strlen(kTetrahedronHeader) - 1),
+         "declares 4 vertex elements, more than its remaining 0 bytes can hold"},
         {"no-format.ply", "ply\nelement vertex 0\nend_header\n", "has no format line"},
         {"bad-format.ply", "ply\nformat utf16 1.0\nend_header\n", "line 2: unknown format 'utf16'"},
         {"bad-type.ply", header + "element vertex 1\nproperty quad x\nend_header\n", "unknown property type 'quad'"},
