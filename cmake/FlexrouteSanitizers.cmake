@@ -3,11 +3,13 @@
 # the program with an error. .ci/sanitize configures build-asan this way and runs the whole test
 # suite, so any finding fails the run.
 #
-# The test programs' own sources (targets defined in tests/ and tests/badinput/) are compiled
-# without instrumentation but linked with the sanitizer runtimes: what the suite checks is the
-# library and tool code they call, which keeps every check. Instrumenting the heavy GoogleTest/Eigen
-# template code of the tests nearly doubled their compile time and slowed their brute-force
-# references, and CI time is what bounds this run.
+# The test programs themselves (targets defined in tests/ and tests/badinput/) leave out two of
+# UBSan's checks, null and alignment: they instrument every reference binding of the heavy
+# GoogleTest/Eigen template code there, which doubles the tests' compile time and slows their
+# brute-force references. The library and tool code the tests exercise keeps every check, and a
+# null dereference in a test still stops it under ASan (SEGV report). The tests must keep ASan
+# itself: Eigen allocates differently when __SANITIZE_ADDRESS__ is defined (no reliance on malloc's
+# alignment), so a vector made in an uninstrumented test and freed in the library is a bad free.
 #
 # FLEXROUTE_SANITIZED=1 is defined for every target: the library code never looks at it; a few
 # heavy tests use it to check the same assertions on fewer random samples (each says so), since
@@ -20,7 +22,7 @@ if(FLEXROUTE_SANITIZE)
   add_link_options(${FLEXROUTE_SANITIZER_FLAGS})
   set(in_tests "$<STREQUAL:$<TARGET_PROPERTY:SOURCE_DIR>,${PROJECT_SOURCE_DIR}/tests>")
   set(in_badinput "$<STREQUAL:$<TARGET_PROPERTY:SOURCE_DIR>,${PROJECT_SOURCE_DIR}/tests/badinput>")
-  add_compile_options("$<$<OR:${in_tests},${in_badinput}>:-fno-sanitize=all>")
+  add_compile_options("$<$<OR:${in_tests},${in_badinput}>:-fno-sanitize=null,alignment>")
   unset(in_tests)
   unset(in_badinput)
   add_compile_definitions(FLEXROUTE_SANITIZED=1)
