@@ -13,33 +13,22 @@
 
 #include "flexroute/scenarios/ScenarioError.h"
 
+#include "MeshText.h"
+
 namespace flexroute
 {
     namespace
     {
+        using mesh_text::lowercaseExtension;
+        using mesh_text::quoted;
+        using mesh_text::splitWords;
+
         /** One line with content (comment stripped, not blank), as its words. */
         struct ContentLine
         {
             std::size_t number;  // 1-based line number in the file
             std::vector<std::string_view> words;
         };
-
-        std::vector<std::string_view> splitWords(std::string_view text)
-        {
-            std::vector<std::string_view> words;
-            std::size_t i = 0;
-            while (i < text.size())
-            {
-                while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
-                    ++i;
-                const std::size_t start = i;
-                while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])))
-                    ++i;
-                if (i > start)
-                    words.push_back(text.substr(start, i - start));
-            }
-            return words;
-        }
 
         std::vector<ContentLine> contentLines(std::string_view text)
         {
@@ -69,8 +58,6 @@ namespace flexroute
                     prefix.remove_prefix(part.size());
             return prefix.empty();
         }
-
-        std::string quoted(std::string_view word) { return "'" + std::string(word.substr(0, 40)) + "'"; }
 
         class OffParser
         {
@@ -188,22 +175,11 @@ namespace flexroute
             std::size_t next_{0};
         };
 
-        std::string extensionOf(const std::string &path)
-        {
-            const std::size_t dot = path.find_last_of('.');
-            const std::size_t slash = path.find_last_of('/');
-            if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-                return "";
-            std::string extension = path.substr(dot);
-            std::transform(extension.begin(), extension.end(), extension.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            return extension;
-        }
     }  // namespace
 
     bool OffReader::isOff(const std::string &path)
     {
-        if (extensionOf(path) == ".off")
+        if (lowercaseExtension(path) == ".off")
             return true;
         std::ifstream in(path, std::ios::binary);
         std::string word;

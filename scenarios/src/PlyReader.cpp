@@ -15,10 +15,15 @@
 
 #include "flexroute/scenarios/ScenarioError.h"
 
+#include "MeshText.h"
+
 namespace flexroute
 {
     namespace
     {
+        using mesh_text::quoted;
+        using mesh_text::splitWords;
+
         enum class Encoding
         {
             Ascii,
@@ -68,24 +73,6 @@ namespace flexroute
             std::size_t bodyOffset{0};
         };
 
-        std::vector<std::string_view> splitWords(std::string_view text)
-        {
-            std::vector<std::string_view> words;
-            for (std::size_t i = 0; i < text.size();)
-            {
-                while (i < text.size() && std::isspace(static_cast<unsigned char>(text[i])))
-                    ++i;
-                const std::size_t start = i;
-                while (i < text.size() && !std::isspace(static_cast<unsigned char>(text[i])))
-                    ++i;
-                if (i > start)
-                    words.push_back(text.substr(start, i - start));
-            }
-            return words;
-        }
-
-        std::string quoted(std::string_view word) { return "'" + std::string(word.substr(0, 40)) + "'"; }
-
         bool hostIsLittleEndian()
         {
             const std::uint16_t probe = 1;
@@ -99,10 +86,7 @@ namespace flexroute
         {
             if (text.size() < 3)
                 return false;
-            std::string magic(text.substr(0, 3));
-            std::transform(magic.begin(), magic.end(), magic.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            return magic == "ply";
+            return mesh_text::lowercase(text.substr(0, 3)) == "ply";
         }
 
         /** Throws the loader's ScenarioError for one file. */
@@ -473,22 +457,11 @@ namespace flexroute
             std::vector<std::uint32_t> corners_;
         };
 
-        bool hasPlyExtension(const std::string &path)
-        {
-            const std::size_t dot = path.find_last_of('.');
-            const std::size_t slash = path.find_last_of('/');
-            if (dot == std::string::npos || (slash != std::string::npos && dot < slash))
-                return false;
-            std::string extension = path.substr(dot);
-            std::transform(extension.begin(), extension.end(), extension.begin(),
-                           [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
-            return extension == ".ply";
-        }
     }  // namespace
 
     bool PlyReader::isPly(const std::string &path)
     {
-        if (hasPlyExtension(path))
+        if (mesh_text::lowercaseExtension(path) == ".ply")
             return true;
         std::ifstream in(path, std::ios::binary);
         char start[3] = {};
