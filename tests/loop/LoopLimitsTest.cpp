@@ -53,17 +53,24 @@ namespace flexroute
 
     TEST(LoopLimits, RefineTimeLimitReportsTheBestConfigurationSoFar)
     {
+        // On an idle machine the cold solve of q takes under 0.1 s in Release and about 0.15 s
+        // sanitized, the whole refinement about 4 s in Release and over 10 s sanitized: the limit
+        // (2.5 s sanitized) falls in between with room for a loaded machine (a sanitized CI run
+        // beside a browser test once needed more than 0.5 s for q).
+        const double limit = 0.5 * kSlowdown;
         LoopOptions options;
-        options.refineTimeLimit = 0.5;
+        options.refineTimeLimit = limit;
         const Clock::time_point start = Clock::now();
         const RoutingLoopResult result = runRoutingLoop(tori(400), toriWorld(), options);
         const double elapsed = secondsSince(start);
-        std::printf("[loop limits] refine time limit 0.5 s: refinement %.3f s, loop %.3f s: %s\n",
+        std::printf("[loop limits] refine time limit %g s: refinement %.3f s, loop %.3f s: %s\n", limit,
                     result.timings.refine, elapsed, result.message.c_str());
         EXPECT_EQ(result.status, LoopStatus::TimeLimit) << result.message;
-        EXPECT_TRUE(contains(result.message, "refinement time limit of 0.5 s ran out in pass 0")) << result.message;
-        EXPECT_LT(result.timings.refine, 0.5 + 0.25);
-        EXPECT_LT(elapsed, result.timings.route + 0.5 + 0.5 * kSlowdown);
+        char expected[64];
+        std::snprintf(expected, sizeof expected, "refinement time limit of %g s ran out in pass 0", limit);
+        EXPECT_TRUE(contains(result.message, expected)) << result.message;
+        EXPECT_LT(result.timings.refine, limit + 0.25 * kSlowdown);
+        EXPECT_LT(elapsed, result.timings.route + limit + 0.5 * kSlowdown);
         ASSERT_TRUE(result.router.solved());
         ASSERT_EQ(result.iterations.size(), 1u);
         EXPECT_EQ(result.feedbackIterations, 0);
