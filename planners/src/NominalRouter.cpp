@@ -6,6 +6,7 @@
 #include <sstream>
 
 #include "flexroute/planners/RoadmapSearch.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
@@ -13,7 +14,6 @@ namespace flexroute
     namespace
     {
         using Clock = std::chrono::steady_clock;
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         /** Headroom of the exclusion refinement: the grid metric of the sweep overestimates straight
             runs by up to about 8 %, so a route of cost C keeps its nodes within π_SG <= 1.1·C. */
         constexpr double kRefinementSlack = 1.1;
@@ -184,10 +184,10 @@ namespace flexroute
         else if (settings_.sweep)
             excludedSomething = true;  // completeness pass disabled: nothing to search on an empty V_μ
         else
-            runSearch(settings_.strategy, kInf, 0.0);
+            runSearch(settings_.strategy, kInfinity, 0.0);
 
         if (outcome.status == SearchOutcome::Status::Exhausted && excludedSomething && settings_.completenessPass)
-            runSearch(SearchStrategy::BiDijkstra, kInf, 0.0);
+            runSearch(SearchStrategy::BiDijkstra, kInfinity, 0.0);
         stats.searchTime = seconds(searchStart, Clock::now());
 
         switch (outcome.status)

@@ -5,15 +5,13 @@
 #include <limits>
 #include <set>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
-        constexpr double kPi = 3.14159265358979323846;
-
         RouterSettings validated(const RouterSettings &settings)
         {
             settings.validate();
@@ -91,7 +89,7 @@ namespace flexroute
                 clearance_[at] = clearanceIntegral(segment);
         }
         if (validity_[at] == 2)
-            return kInf;
+            return kInfinity;
         const int direction = directionOf(nodeOfSlot(slot));
         double cost = lowerBound_[direction][k];
         if (settings_.weights.clearance > 0.0)

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr std::int32_t kNoVia = -1;
         constexpr std::int32_t kDirect = std::numeric_limits<std::int32_t>::min();
 
@@ -47,7 +47,7 @@ namespace flexroute
     void RoadmapSearch::prepare(Side &side, bool forward, int heuristic, std::uint32_t source)
     {
         const std::size_t n = roadmap_.slotCount();
-        side.g.assign(n, kInf);
+        side.g.assign(n, kInfinity);
         side.parent.assign(n, 0);
         side.via.assign(n, kNoVia);
         side.closed.assign(n, 0);
@@ -64,7 +64,7 @@ namespace flexroute
         if (side.g.size() >= n)
             return;
         const std::size_t size = std::max(n, side.g.size() + side.g.size() / 2);
-        side.g.resize(size, kInf);
+        side.g.resize(size, kInfinity);
         side.parent.resize(size, 0);
         side.via.resize(size, kNoVia);
         side.closed.resize(size, 0);
@@ -107,13 +107,13 @@ namespace flexroute
         const double candidate = side.g[from] + cost;
         if (!(candidate < side.g[to]))
             return;
-        if (side.g[to] == kInf)
+        if (side.g[to] == kInfinity)
             ++outcome.nodesTouched;
         side.g[to] = candidate;
         side.parent[to] = from;
         side.via[to] = via;
         side.heap.push(to, candidate + heuristic(side, to));
-        if (other && other->g[to] < kInf && candidate + other->g[to] < best_)
+        if (other && other->g[to] < kInfinity && candidate + other->g[to] < best_)
         {
             best_ = candidate + other->g[to];
             meeting_ = to;
@@ -163,7 +163,7 @@ namespace flexroute
                 (side.closed[v] || side.g[u] + roadmap_.edgeLowerBound(direction, ki) >= side.g[v]))
                 continue;
             const double cost = roadmap_.edgeCost(u, ki);
-            if (cost == kInf)
+            if (cost == kInfinity)
                 continue;
             if (v == Roadmap::kNoSlot)
             {
@@ -226,7 +226,7 @@ namespace flexroute
                 grow(*other);
             }
             const double cost = roadmap_.edgeCost(v, ref.index);
-            if (cost == kInf)
+            if (cost == kInfinity)
                 continue;
             relax(side, other, u, v, cost, ref.index, outcome);
         }
@@ -244,7 +244,7 @@ namespace flexroute
             return true;
         // The node's cost came from a colliding port connection: forget it, so that it can still be
         // reached through the roadmap.
-        side.g[u] = kInf;
+        side.g[u] = kInfinity;
         side.via[u] = kNoVia;
         return false;
     }
@@ -311,7 +311,7 @@ namespace flexroute
     SearchOutcome RoadmapSearch::run(const SearchControl &control)
     {
         SearchOutcome outcome;
-        best_ = kInf;
+        best_ = kInfinity;
         meeting_ = 0;
         const bool bidirectional = isBidirectional(spec_.strategy);
         const int kind = heuristicKind(spec_.strategy);
@@ -388,7 +388,7 @@ namespace flexroute
             const bool forwardEmpty = forward.heap.empty();
             const bool backwardEmpty = backward.heap.empty();
             bool stop = forwardEmpty || backwardEmpty;
-            if (!stop && best_ < kInf)
+            if (!stop && best_ < kInfinity)
             {
                 if (spec_.strategy == SearchStrategy::BiDijkstra)
                     stop = forward.heap.topKey() + backward.heap.topKey() >= best_;
@@ -397,7 +397,7 @@ namespace flexroute
             }
             if (stop)
             {
-                if (best_ < kInf)
+                if (best_ < kInfinity)
                 {
                     outcome.status = SearchOutcome::Status::Found;
                     outcome.cost = best_;

@@ -6,14 +6,13 @@
 #include <thread>
 
 #include "flexroute/planners/IndexedHeap.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
-
         bool positiveHalf(const Eigen::Vector3i &v)
         {
             return v.z() > 0 || (v.z() == 0 && (v.y() > 0 || (v.y() == 0 && v.x() > 0)));
@@ -156,7 +155,7 @@ namespace flexroute
                                      std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel,
                                      std::uint64_t &checked) const
     {
-        cost.assign(static_cast<std::size_t>(grid_.pointCount()), kInf);
+        cost.assign(static_cast<std::size_t>(grid_.pointCount()), kInfinity);
         IndexedHeap heap;
         if (const std::optional<Eigen::Vector3i> on = grid_.gridPointAt(source))
         {
@@ -264,7 +263,7 @@ namespace flexroute
             std::rethrow_exception(goalError);
         result.edgesChecked = startChecked + goalChecked;
         result.status = startStatus != SweepResult::Status::Complete ? startStatus : goalStatus;
-        result.optimum = kInf;
+        result.optimum = kInfinity;
         result.largestFinite = 0.0;
         for (std::size_t i = 0; i < result.fromStart.size(); ++i)
         {

@@ -11,20 +11,20 @@
 #include <IpJournalist.hpp>
 #include <IpTNLP.hpp>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double infinity = std::numeric_limits<double>::infinity();
         constexpr double ipoptInfinity = 2e19;  // above Ipopt's nlp_upper_bound_inf (1e19)
 
         /** f and g at one scaled point. */
         struct Sample
         {
             Eigen::VectorXd z;
-            double f{infinity};
+            double f{kInfinity};
             Eigen::VectorXd g;
             bool finite() const { return std::isfinite(f) && g.allFinite(); }
         };
@@ -74,7 +74,7 @@ namespace flexroute
                 s.z = z;
                 const Eigen::VectorXd x = problem_.bounds.project(problem_.bounds.fromScaled(z));
                 const double f = problem_.objective(x);
-                s.f = std::isfinite(f) ? f : infinity;
+                s.f = std::isfinite(f) ? f : kInfinity;
                 s.g = m_ > 0 ? problem_.constraints(x) : Eigen::VectorXd();
                 ++evaluations_;
                 throwIfStopRequested();  // the evaluation may have been cut short: discard it
@@ -408,8 +408,8 @@ namespace flexroute
             result.termination = terminationOf(stop);
             const Sample *iterate = nlp->lastIterate();
             result.x = problem.bounds.project(iterate ? problem.bounds.fromScaled(iterate->z) : problem.start);
-            result.f = iterate ? iterate->f : infinity;
-            result.g = iterate ? iterate->g : Eigen::VectorXd::Constant(problem.constraintCount, -infinity);
+            result.f = iterate ? iterate->f : kInfinity;
+            result.g = iterate ? iterate->g : Eigen::VectorXd::Constant(problem.constraintCount, -kInfinity);
         }
         result.evaluations = nlp->evaluations();
         result.iterations = nlp->iterations();

@@ -6,13 +6,13 @@
 #include <limits>
 #include <utility>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double infinity = std::numeric_limits<double>::infinity();
         constexpr double kMillimetresPerMetre = 1000.0;
         // Gravity mismatch of an archived state counts like this many scaled design units per unit of
         // gravity factor when looking for the nearest warm start.
@@ -200,7 +200,7 @@ namespace flexroute
     double LocalRefiner::objectiveValue(const Evaluation &evaluation, bool constrained) const
     {
         if (!evaluation.converged)
-            return infinity;
+            return kInfinity;
         const ObjectiveParts &p = evaluation.parts;
         double f = weights_.length * p.length + weights_.clearance * p.clearanceIntegral;
         if (!constrained)
@@ -211,7 +211,7 @@ namespace flexroute
     const LocalRefiner::ArchivedState *LocalRefiner::nearest(const Eigen::VectorXd &z, double gravityFactor) const
     {
         const ArchivedState *best = nullptr;
-        double bestDistance = infinity;
+        double bestDistance = kInfinity;
         for (const ArchivedState &entry : archive_)
         {
             const double dg = kGravityDistanceWeight * (entry.gravityFactor - gravityFactor);
@@ -255,13 +255,13 @@ namespace flexroute
         if (report.stopped())
         {
             stopReason_ = report.status == SolveStatus::Cancelled ? StopReason::Cancelled : StopReason::TimeLimit;
-            evaluation.constraints = Eigen::VectorXd::Constant(constraintCount(), -infinity);
+            evaluation.constraints = Eigen::VectorXd::Constant(constraintCount(), -kInfinity);
             return;
         }
         if (!evaluation.converged)
         {
             ++failedSolves_;
-            evaluation.constraints = Eigen::VectorXd::Constant(constraintCount(), -infinity);
+            evaluation.constraints = Eigen::VectorXd::Constant(constraintCount(), -kInfinity);
             return;
         }
         archive(x, gravityFactor);

@@ -6,14 +6,13 @@
 #include <string>
 #include <vector>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double infinity = std::numeric_limits<double>::infinity();
-
         struct Coefficients
         {
             double reflection{1.0};
@@ -38,8 +37,8 @@ namespace flexroute
         {
             Eigen::VectorXd z;  // scaled, inside the scaled box
             Eigen::VectorXd x;  // the evaluated point
-            double f{infinity};
-            double violation{infinity};  // 0 when feasible (always 0 without a violation function)
+            double f{kInfinity};
+            double violation{kInfinity};  // 0 when feasible (always 0 without a violation function)
         };
 
         /** Feasibility-first order: a smaller violation wins; f decides among equal violations. */
@@ -135,9 +134,9 @@ namespace flexroute
                 const double f = problem_.objective(v.x);
                 ++evaluations_;
                 throwIfStopRequested();  // the evaluation may have been cut short: discard it
-                v.f = std::isfinite(f) ? f : infinity;  // failed evaluations (inf, NaN) are +inf
+                v.f = std::isfinite(f) ? f : kInfinity;  // failed evaluations (inf, NaN) are +inf
                 const double violation = problem_.violation ? problem_.violation(v.x) : 0.0;
-                v.violation = std::isfinite(v.f) && violation >= 0.0 && std::isfinite(violation) ? violation : infinity;
+                v.violation = std::isfinite(v.f) && violation >= 0.0 && std::isfinite(violation) ? violation : kInfinity;
                 if (better(v, best_))
                     best_ = v;
                 return v;

@@ -22,6 +22,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
@@ -35,7 +36,6 @@ namespace flexroute
         constexpr double kMaxLength = 1e9;
         /// A direction or axis at most this long counts as zero (the same threshold as normalizedDirection).
         constexpr double kZeroVectorNorm = 1e-12;
-        constexpr double kPi = 3.14159265358979323846;
         constexpr double kTorsionalStiffnessDivisor = 1.3;  // GJ = EI / 1.3 (rod-mechanics note)
 
         bool isPlainKey(const std::string &key)

@@ -14,6 +14,7 @@
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/SphereObstacle.h"
 #include "flexroute/scenarios/TorusObstacle.h"
+#include "flexroute/statespace/Constants.h"
 
 #include "MeshCollisionModels.h"
 #include "Parallel.h"
@@ -22,7 +23,6 @@ namespace flexroute
 {
     namespace
     {
-        constexpr double kInfinity = std::numeric_limits<double>::infinity();
         constexpr double kSagittaFraction = 0.004;  // chord sagitta / tube radius
         constexpr double kCapsuleInflation = 1.005; // capsule radius / tube radius (sagitta + GJK margin)
 

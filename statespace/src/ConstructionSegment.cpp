@@ -6,6 +6,7 @@
 #include <limits>
 #include <string>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
@@ -13,7 +14,6 @@ namespace flexroute
     namespace
     {
         constexpr double kMinTurningAngle = 1e-9;
-        constexpr double kPi = 3.14159265358979323846;
         constexpr double kMaxEndMove = 1e-6;
 
         void requireLength(double value, const char *what)

@@ -8,16 +8,15 @@
 #include <ostream>
 
 #include <Eigen/Geometry>
-#include <boost/math/constants/constants.hpp>
 #include <ompl/base/ProjectionEvaluator.h>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Pose.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double kPi = boost::math::constants::pi<double>();
         // Below this |component of b orthogonal to a| the great circle through a and b is not unique.
         constexpr double kDegenerateSine = 1e-12;
 

@@ -5,6 +5,7 @@
 #include <cmath>
 #include <limits>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 #include "flexroute/statespace/Tolerance.h"
 
@@ -12,9 +13,7 @@ namespace flexroute
 {
     namespace
     {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
-        constexpr double kPi = 3.14159265358979323846;
         /** Turning angles must stay inside (kAngleMargin, π - kAngleMargin), as ConstructionSegment requires. */
         constexpr double kAngleMargin = 2e-9;
         /** Two-bend turning angles stay below π - kTwoBendAngleCap: beyond it the corner form is
@@ -56,7 +55,7 @@ namespace flexroute
             double c1{0.0}, s1{0.0}, c2{0.0}, s2{0.0};
             double theta1{0.0}, theta2{0.0};
             double tan1{0.0}, tan2{0.0};  // tangent lengths
-            double length{kInf};
+            double length{kInfinity};
             bool valid{false};  // geometry defined and both angles inside the allowed range
         };
 
@@ -152,7 +151,7 @@ namespace flexroute
         struct ReducedPoint
         {
             double e1{0.0}, e2{0.0};
-            double value{kInf};
+            double value{kInfinity};
             double g1{0.0}, g2{0.0};
             double margin{kNaN};  // D - T1 - T2 - l_min when the legs were solved (negative: infeasible)
             TwoBendState state;
@@ -163,7 +162,7 @@ namespace flexroute
         {
             point.e1 = e1;
             point.e2 = e2;
-            point.value = kInf;
+            point.value = kInfinity;
             TwoBendState st;
             if (guess != nullptr)
                 st = *guess;
@@ -211,7 +210,7 @@ namespace flexroute
             if (!(slope0 < 0.0))
                 return;
             // Largest step before a coordinate reaches 0.
-            double stepMax = kInf;
+            double stepMax = kInfinity;
             if (u1 < 0.0)
                 stepMax = std::min(stepMax, current.e1 / -u1);
             if (u2 < 0.0)
@@ -239,7 +238,7 @@ namespace flexroute
                 derivative = probe.g1 * u1 + probe.g2 * u2;
                 return derivative < 0.0 ? 1 : 2;
             };
-            double left = 0.0, right = kInf;
+            double left = 0.0, right = kInfinity;
             double gLeft = slope0, gRight = kNaN;
             double mLeft = origin.margin, mRight = kNaN;
             double step = std::min(stepMax, std::max(0.05 * p.scale, 0.5 * (origin.e1 + origin.e2)));
@@ -433,7 +432,7 @@ namespace flexroute
             if (!(theta > kAngleMargin && theta < kPi - kAngleMargin))
                 return false;
             const double halfTan = std::tan(0.5 * theta);
-            double bestLength = kInf;
+            double bestLength = kInfinity;
             double bestRadius = 0.0;
             for (double r : radii)
             {

@@ -5,6 +5,7 @@
 #include "flexroute/scene/FileOutput.h"
 #include "flexroute/scene/SceneError.h"
 #include "flexroute/scene/TriangleDistance.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 #include <cmath>
@@ -17,7 +18,6 @@ namespace flexroute::scene
 
     namespace
     {
-        constexpr double pi = 3.14159265358979323846;
         constexpr double reportCap = 100.0;   // [mm] port clearances are measured up to this distance
         constexpr double corridorCap = 50.0;  // [mm] corridor clearances up to this (keeps the check fast)
 
@@ -38,8 +38,8 @@ namespace flexroute::scene
         {
             const double outer = 2.0 * layout::hoseRadius * 1e-3, inner = outer - 2.0 * 1.2e-3;  // [m]
             const double youngs = 70e9, shear = 26e9, density = 2700.0;                         // aluminium
-            const double area = pi / 4.0 * (outer * outer - inner * inner);
-            const double secondMoment = pi / 64.0 * (std::pow(outer, 4) - std::pow(inner, 4));
+            const double area = kPi / 4.0 * (outer * outer - inner * inner);
+            const double secondMoment = kPi / 64.0 * (std::pow(outer, 4) - std::pow(inner, 4));
             std::ostringstream out;
             out << "  material:                  # aluminium tube, 16 mm outer diameter, 1.2 mm wall\n"
                 << "    bending_stiffness: " << significant(youngs * secondMoment) << "\n"

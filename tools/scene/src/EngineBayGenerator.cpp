@@ -3,6 +3,7 @@
 #include "EngineBayLayout.h"
 #include "flexroute/scene/CatmullRomSpline.h"
 #include "flexroute/scene/TriangleDistance.h"
+#include "flexroute/statespace/Constants.h"
 
 #include <Eigen/Geometry>
 
@@ -15,7 +16,6 @@ namespace flexroute::scene
 
     namespace
     {
-        constexpr double pi = 3.14159265358979323846;
         constexpr int fixedHoseCount = 9;
         constexpr int totalHoseCount = 20;
         constexpr int boltAttempts = 320;
@@ -154,7 +154,7 @@ namespace flexroute::scene
         // A transmission tunnel bulge at the bottom centre.
         builder_.surface(
             [&](double u, double v) {
-                const double angle = pi * u, length = 240.0 * v;
+                const double angle = kPi * u, length = 240.0 * v;
                 return V(length, 130.0 * std::cos(angle), 60.0 + 110.0 * std::sin(angle));
             },
             tessellation_.largeSegments / 2, static_cast<int>(std::ceil(240.0 / cell)));
@@ -189,12 +189,12 @@ namespace flexroute::scene
             builder_.alignedBox({258, side > 0 ? 180.0 : -190.0, 437}, {692, side > 0 ? 190.0 : -180.0, 443}, cell);
         }
         // Six bores with their pistons at seeded crank angles.
-        const double crank = random_.uniform(0.0, 2.0 * pi);
+        const double crank = random_.uniform(0.0, 2.0 * kPi);
         for (int k = 0; k < 6; ++k)
         {
             const V base(295.0 + 72.0 * k, 0.0, 200.0);
             builder_.revolve(base, V::UnitZ(), {{43, 60}, {43, 320}}, tessellation_.largeSegments);
-            const double crown = 240.0 + 40.0 * std::cos(crank + k * 2.0 * pi / 3.0);
+            const double crown = 240.0 + 40.0 * std::cos(crank + k * 2.0 * kPi / 3.0);
             builder_.revolve(base, V::UnitZ(), {{0, crown}, {42, crown}, {42, crown - 70}},
                              tessellation_.largeSegments);
         }
@@ -314,7 +314,7 @@ namespace flexroute::scene
         // Heat shield over the collector.
         builder_.surface(
             [](double u, double v) {
-                const double angle = pi * (0.1 + 0.8 * v);
+                const double angle = kPi * (0.1 + 0.8 * v);
                 return V(290.0 + 340.0 * u, 260.0 + 50.0 * std::cos(angle), 405.0 + 50.0 * std::sin(angle));
             },
             static_cast<int>(std::ceil(340.0 / tessellation_.cellSize)), tessellation_.largeSegments / 8);
@@ -370,11 +370,11 @@ namespace flexroute::scene
         builder_.revolve(hub - V(25, 0, 0), V::UnitX(), {{0, 0}, {45, 0}, {45, 25}, {0, 25}},
                          tessellation_.largeSegments / 2);  // motor
         builder_.revolve({790, 0, 420}, V::UnitX(), {{250, 0}, {250, 40}}, tessellation_.largeSegments);  // shroud
-        const double offset = random_.uniform(0.0, 2.0 * pi);
+        const double offset = random_.uniform(0.0, 2.0 * kPi);
         const int span = tessellation_.bladeCells, chord = std::max(2, tessellation_.bladeCells / 4);
         for (int blade = 0; blade < 7; ++blade)
         {
-            const double centre = offset + blade * 2.0 * pi / 7.0;
+            const double centre = offset + blade * 2.0 * kPi / 7.0;
             builder_.surface(
                 [&](double u, double v) {
                     const double r = 55.0 + 185.0 * u;
@@ -386,7 +386,7 @@ namespace flexroute::scene
         }
         for (int strut = 0; strut < 4; ++strut)
         {
-            const double angle = pi / 4.0 + strut * pi / 2.0;
+            const double angle = kPi / 4.0 + strut * kPi / 2.0;
             Eigen::Matrix3d axes;
             axes.col(0) = V::UnitX();
             axes.col(1) = V(0, std::cos(angle), std::sin(angle));
@@ -543,7 +543,7 @@ namespace flexroute::scene
         builder_.revolve(seat + 1.5 * n, n,
                          {{0, 0}, {headRadius, 0}, {headRadius, 0.7 * headRadius}, {0.8 * headRadius, 0.8 * headRadius},
                           {0, 0.8 * headRadius}},
-                         6, random_.uniform(0.0, pi / 3.0));  // hex head with a chamfer
+                         6, random_.uniform(0.0, kPi / 3.0));  // hex head with a chamfer
     }
 
     void EngineBayGenerator::addBolts()
@@ -567,7 +567,7 @@ namespace flexroute::scene
             const V seat = pointOn(patch);
             const double length = random_.uniform(30, 80), width = random_.uniform(20, 40),
                          height = random_.uniform(25, 70), thickness = random_.uniform(2.5, 4.0);
-            const Eigen::Matrix3d axes = frameAround(patch.normal, random_.uniform(0.0, 2.0 * pi));
+            const Eigen::Matrix3d axes = frameAround(patch.normal, random_.uniform(0.0, 2.0 * kPi));
             const double extent = std::max(length, height) + width;
             if (!clearOfCorridor(seat, extent) || !insideBounds(seat, extent))
                 continue;

@@ -1,5 +1,6 @@
 #include "flexroute/scene/MeshBuilder.h"
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 #include <Eigen/Geometry>
@@ -12,8 +13,6 @@ namespace flexroute::scene
 {
     namespace
     {
-        constexpr double pi = 3.14159265358979323846;
-
         int cellCount(double extent, double cellSize)
         {
             return std::clamp(static_cast<int>(std::ceil(extent / cellSize - 1e-9)), 1, 1024);
@@ -33,7 +32,7 @@ namespace flexroute::scene
             sines.resize(cosines.size());
             for (int k = 0; k < segments; ++k)
             {
-                const double angle = startAngle + 2.0 * pi * k / segments;
+                const double angle = startAngle + 2.0 * kPi * k / segments;
                 cosines[static_cast<std::size_t>(k)] = std::cos(angle);
                 sines[static_cast<std::size_t>(k)] = std::sin(angle);
             }

@@ -5,14 +5,13 @@
 #include <sstream>
 
 #include "Format.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double kPi = 3.14159265358979323846;
-
         bool sameCircle(const CurvePiece &a, const CurvePiece &b)
         {
             const double scale = std::max(1.0, a.radius);

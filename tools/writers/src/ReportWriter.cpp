@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "Format.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/writers/BendTable.h"
 #include "flexroute/writers/Centreline.h"
 #include "flexroute/writers/PlotWriters.h"
@@ -17,8 +18,6 @@ namespace flexroute
 
     namespace
     {
-        constexpr double kPi = 3.14159265358979323846;
-
         std::string value(const nlohmann::json &object, const char *key, int decimals = 3, const char *unit = "")
         {
             if (!object.contains(key) || object[key].is_null())

@@ -10,6 +10,7 @@
 
 #include "Format.h"
 #include "JsonAccess.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 #include "flexroute/writers/Centreline.h"
 
@@ -17,8 +18,6 @@ namespace flexroute
 {
     namespace
     {
-        constexpr double kInf = std::numeric_limits<double>::infinity();
-        constexpr double kPi = 3.14159265358979323846;
         constexpr std::size_t kViolationsListedPerCheck = 5;
         constexpr double kMaxSampleGap = 1.0;  // docs/route.md: samples at most 1 mm apart
 
@@ -267,7 +266,7 @@ namespace flexroute
                 const Component &component = scenario_.component;
                 std::vector<double> allowed = component.bendRadii.empty() ? std::vector<double>{component.minBendRadius}
                                                                           : component.bendRadii;
-                report_.minBendRadius = kInf;
+                report_.minBendRadius = kInfinity;
                 for (std::size_t i = 0; i < chain_.pieces.size(); ++i)
                 {
                     const CurvePiece &piece = chain_.pieces[i];
@@ -316,7 +315,7 @@ namespace flexroute
                 out_.begin("straight runs");
                 const double lmin = scenario_.component.minStraightLength;
                 const auto runs = straightRuns();
-                report_.minStraightLength = kInf;
+                report_.minStraightLength = kInfinity;
                 if (report_.arcCount == 0)
                 {
                     if (runs.front().second < 0.5 * lmin - tol_.position)
@@ -349,7 +348,7 @@ namespace flexroute
                 const double clearance = scenario_.component.clearance;
                 const double portLeg = 0.5 * scenario_.component.minStraightLength;
                 const Bounds &bounds = world_.bounds();
-                report_.minClearance = kInf;
+                report_.minClearance = kInfinity;
                 Run collision, outside;
                 for (std::size_t i = 0; i < chain_.pieces.size(); ++i)
                 {
@@ -526,7 +525,7 @@ namespace flexroute
                 }
                 (void)nominal;
                 checkSampleRange(samples, "nominal", chain_.length);
-                double minReported = kInf;
+                double minReported = kInfinity;
                 for (std::size_t i = 0; i < samples.size(); ++i)
                 {
                     const CentrelineSample &sample = samples[i];
@@ -595,7 +594,7 @@ namespace flexroute
                     return;
                 }
                 const std::vector<CentrelineSample> &samples = configurations[1].samples;
-                double polyline = 0.0, minClearance = kInf, maxCurvature = 0.0;
+                double polyline = 0.0, minClearance = kInfinity, maxCurvature = 0.0;
                 for (std::size_t i = 0; i < samples.size(); ++i)
                 {
                     if (i > 0)
@@ -655,10 +654,10 @@ namespace flexroute
                     out_.fail("refined", "refined.feasible", refined["feasible"].get<bool>(), feasible,
                               std::string("reported ") + (feasible ? "false" : "true") + ", recomputed " +
                                   (feasible ? "true" : "false") + " (min clearance " + general(minClearance) +
-                                  ", min bend radius " + general(maxCurvature > 0.0 ? 1.0 / maxCurvature : kInf) + ")");
+                                  ", min bend radius " + general(maxCurvature > 0.0 ? 1.0 / maxCurvature : kInfinity) + ")");
                 if (!feasible)
                     out_.note("refined: the equilibrium shape is not feasible (min clearance " + general(minClearance) +
-                              " mm, min bend radius " + general(maxCurvature > 0.0 ? 1.0 / maxCurvature : kInf) + " mm)");
+                              " mm, min bend radius " + general(maxCurvature > 0.0 ? 1.0 / maxCurvature : kInfinity) + " mm)");
             }
 
             const Scenario &scenario_;

@@ -8,6 +8,7 @@
 #include <Eigen/Geometry>
 #include <nlohmann/json.hpp>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 #include "flexroute/statespace/Pose.h"
 
@@ -15,8 +16,6 @@ namespace flexroute
 {
     namespace
     {
-        constexpr double kPi = 3.14159265358979323846;
-
         Eigen::Vector3d anyPerpendicular(const Eigen::Vector3d &t)
         {
             const Eigen::Vector3d axis = std::abs(t.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY();
