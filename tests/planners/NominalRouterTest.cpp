@@ -13,6 +13,7 @@
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 using namespace flexroute;
@@ -20,8 +21,6 @@ using flexroute::test::Scene;
 
 namespace
 {
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-
     struct Ports
     {
         Pose start;
@@ -53,7 +52,7 @@ namespace
         port connections included) of one path that attains it. */
     struct BruteForce
     {
-        double cost{kInf};
+        double cost{kInfinity};
         int bends{0};
         int edges{0};
     };
@@ -86,7 +85,7 @@ namespace
         const int nd = roadmap.directions().size();
         const std::size_t real = static_cast<std::size_t>(grid.pointCount()) * nd;
         const std::size_t startNode = real, goalNode = real + 1;
-        std::vector<double> dist(real + 2, kInf);
+        std::vector<double> dist(real + 2, kInfinity);
         std::vector<int> bends(real + 2, 0), edges(real + 2, 0);
         std::vector<char> done(real + 2, 0);
         using Item = std::pair<double, std::size_t>;

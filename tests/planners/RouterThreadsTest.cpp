@@ -15,14 +15,13 @@
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double kPi = 3.14159265358979323846;
-
         /** Writes a closed torus (axis x, centre \e center) as an OBJ of \e around × \e tube quads,
             its vertices on the true surface; returns the file name. */
         std::string writeTorusObj(const std::string &name, const Eigen::Vector3d &center, double major, double minor,

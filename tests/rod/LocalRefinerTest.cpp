@@ -15,6 +15,8 @@
 #include "flexroute/rod/NelderMead.h"
 #include "flexroute/statespace/Errors.h"
 
+#include "RodTestSupport.h"
+
 namespace flexroute
 {
     namespace
@@ -29,15 +31,6 @@ namespace flexroute
             for (int i = 0; i <= elements; ++i)
                 nodes.emplace_back(kSpan * i / elements, 0.0, 0.0);
             return CenterLine::fromPolyline(nodes);
-        }
-
-        RodProperties hose()
-        {
-            RodProperties p;
-            p.bendingStiffness = 0.48;
-            p.massPerLength = 0.49;
-            p.radius = kRadius / 1000.0;
-            return p;
         }
 
         const BoxContact &boxBelow()
@@ -56,7 +49,7 @@ namespace flexroute
 
         struct HoseOverBox
         {
-            CosseratRod rod{straight(40), hose(), true};
+            CosseratRod rod{straight(40), test::hose(kRadius), true};
             HoseOverBox() { rod.setContactField(&boxBelow()); }
         };
 
@@ -96,7 +89,7 @@ namespace flexroute
         CenterLine line = CenterLine::fromPolyline(nodes);
         line.startTangent = Eigen::Vector3d::UnitX();
         line.endTangent = Eigen::Vector3d::UnitY();
-        CosseratRod rod(line, hose(), true);
+        CosseratRod rod(line, test::hose(kRadius), true);
         rod.setGravity(Eigen::Vector3d::Zero());
         EquilibriumSolver solver;
         ASSERT_TRUE(solver.solve(rod).converged());
@@ -264,7 +257,7 @@ namespace flexroute
         std::vector<RefinementResult> results;
         for (Minimizer *minimizer : {static_cast<Minimizer *>(&nelderMead), static_cast<Minimizer *>(&ipopt)})
         {
-            CosseratRod rod(line, hose(), true);
+            CosseratRod rod(line, test::hose(kRadius), true);
             rod.setContactField(&corner);
             LocalRefiner refiner(rod, phi, options);
             results.push_back(refiner.refine(*minimizer, RefinementWeights{1.0, 1.0, 1.0}));

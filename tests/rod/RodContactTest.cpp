@@ -13,15 +13,6 @@ using namespace flexroute;
 
 namespace
 {
-    RodProperties hose()
-    {
-        RodProperties properties;
-        properties.bendingStiffness = 0.48;
-        properties.massPerLength = 0.49;
-        properties.radius = 0.005;
-        return properties;
-    }
-
     void expectForceBalance(const RodResults &results)
     {
         const Eigen::Vector3d imbalance = results.start.force + results.end.force + results.totalContactForce + results.weight;
@@ -38,7 +29,7 @@ TEST(RodContact, RodRestingOnABoxCarriesItsWeightWithTheHertzPenetration)
     for (Eigen::Vector3d &p : line.nodes)
         p.z() = 5.0;  // centre-line one radius above the top face z = 0
     const BoxContact box(Eigen::Vector3d(-100.0, -50.0, -100.0), Eigen::Vector3d(1100.0, 50.0, 0.0));
-    CosseratRod rod(line, hose(), false);
+    CosseratRod rod(line, test::hose(5.0), false);
     rod.setContactField(&box);
     EquilibriumSolver solver;
     const SolveReport report = solver.solve(rod);
@@ -70,7 +61,7 @@ TEST(RodContact, ForceBalanceHoldsForASaggingRodTouchingAnInclinedFloor)
                                                 test::line(250.0)},
                                                Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 80);
     const HalfSpaceContact floor(Eigen::Vector3d(0.0, 0.0, -15.0), Eigen::Vector3d(0.0, 0.1, 1.0));
-    RodProperties properties = hose();
+    RodProperties properties = test::hose(5.0);
     properties.bendingStiffness = 0.01;  // α = qL³/EI ≈ 100: it sags onto the floor
     CosseratRod rod(line, properties, true);
     rod.setContactField(&floor);
@@ -86,7 +77,7 @@ TEST(RodContact, ForceBalanceHoldsForASaggingRodTouchingAnInclinedFloor)
 
 TEST(RodContact, ForceBalanceHoldsWithoutContact)
 {
-    CosseratRod rod(test::straightLine(600.0, 60), hose(), false);
+    CosseratRod rod(test::straightLine(600.0, 60), test::hose(5.0), false);
     rod.setTwist(CosseratRod::End::Goal, 0.7);
     EquilibriumSolver solver;
     const SolveReport report = solver.solve(rod);

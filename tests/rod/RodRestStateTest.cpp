@@ -23,20 +23,11 @@ namespace
                                    test::line(60.0)},
                                   Eigen::Vector3d(10.0, -20.0, 300.0), Eigen::Vector3d::UnitX(), elements);
     }
-
-    RodProperties hose()
-    {
-        RodProperties properties;
-        properties.bendingStiffness = 0.48;
-        properties.massPerLength = 0.49;
-        properties.radius = 0.0172;
-        return properties;
-    }
 }  // namespace
 
 TEST(RodRestState, PreformedRouteWithBendsHasZeroEnergyAndGradient)
 {
-    CosseratRod rod(bentRoute(60), hose(), true);
+    CosseratRod rod(bentRoute(60), test::hose(17.2), true);
     EnergyParts parts;
     Eigen::VectorXd gradient;
     BandedHessian hessian(rod.freeBlockCount());
@@ -51,7 +42,7 @@ TEST(RodRestState, PreformedRouteWithBendsHasZeroEnergyAndGradient)
 
 TEST(RodRestState, RestCurvatureOfAnArcIsOneOverRadius)
 {
-    CosseratRod rod(bentRoute(60), hose(), true);
+    CosseratRod rod(bentRoute(60), test::hose(17.2), true);
     const RodResults results = rod.results(0.0);
     // Node 20 lies inside the first arc (s = 100 .. 178.5 mm with cells of 8.18 mm): κ = 1/50 per mm.
     const double cell = rod.restLength() * 1000.0 / 60.0;
@@ -66,7 +57,7 @@ TEST(RodRestState, RestCurvatureOfAnArcIsOneOverRadius)
 
 TEST(RodRestState, ClampedPreformedRodWithoutGravityStaysAtRest)
 {
-    CosseratRod rod(bentRoute(60), hose(), true);
+    CosseratRod rod(bentRoute(60), test::hose(17.2), true);
     rod.setGravity(Eigen::Vector3d::Zero());
     EquilibriumSolver solver;
     const SolveReport report = solver.solve(rod);
@@ -92,7 +83,7 @@ TEST(RodRestState, RodFromARouteStartsOnTheRouteAtRest)
     for (int i = 0; i <= 46; ++i)
         EXPECT_NEAR((line.nodes[i] - route.evaluate(length * i / 46.0).position).norm(), 0.0, 1e-9);
     EXPECT_NEAR((line.endTangent - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-12);
-    CosseratRod rod(line, hose(), true);
+    CosseratRod rod(line, test::hose(17.2), true);
     EXPECT_NEAR(rod.restLength(), length * 1e-3, 1e-15);
     EXPECT_EQ(rod.energy(rod.initialState(), 0.0), 0.0);
     // Mid-arc node (s = 100 + 39.3 mm = node 23.2 → node 23): κ = 1/50 mm⁻¹ to the discrete form's (ĥ/R)²/24.

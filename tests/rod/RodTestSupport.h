@@ -74,6 +74,16 @@ namespace flexroute::test
                             elements);
     }
 
+    /** The paper's hose: EI = 0.48 N m², 0.49 kg/m, outer radius \e radiusMm [mm]. */
+    inline RodProperties hose(double radiusMm)
+    {
+        RodProperties properties;
+        properties.bendingStiffness = 0.48;
+        properties.massPerLength = 0.49;
+        properties.radius = radiusMm / 1000.0;
+        return properties;
+    }
+
     /** EI = \e bending, GJ = EI / 1.3, default (capped) EA and GA, mass from α = q L³ / EI. */
     inline RodProperties beamProperties(double bending, double alpha, double lengthMetres, double gravity = 9.81)
     {

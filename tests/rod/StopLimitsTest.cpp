@@ -23,14 +23,16 @@
 #include "flexroute/rod/LocalRefiner.h"
 #include "flexroute/rod/NelderMead.h"
 #include "flexroute/rod/StopToken.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
+
+#include "RodTestSupport.h"
 
 namespace flexroute
 {
     namespace
     {
         using Clock = std::chrono::steady_clock;
-        constexpr double kInf = std::numeric_limits<double>::infinity();
         constexpr double kSpan = 800.0;   // mm
         constexpr double kRadius = 17.2;  // mm
         constexpr int kElements = 40;
@@ -38,15 +40,6 @@ namespace flexroute
         double secondsSince(Clock::time_point start)
         {
             return std::chrono::duration<double>(Clock::now() - start).count();
-        }
-
-        RodProperties hose()
-        {
-            RodProperties p;
-            p.bendingStiffness = 0.48;
-            p.massPerLength = 0.49;
-            p.radius = kRadius / 1000.0;
-            return p;
         }
 
         CenterLine straight(int elements)
@@ -146,7 +139,7 @@ namespace flexroute
         EXPECT_EQ(past.withoutDeadline().reason(), StopReason::None);
         EXPECT_EQ(StopToken::after(3600.0, &flag).reason(), StopReason::None);
         EXPECT_EQ(StopToken::after(0.0).reason(), StopReason::TimeLimit);
-        EXPECT_FALSE(StopToken::after(kInf).hasDeadline());
+        EXPECT_FALSE(StopToken::after(kInfinity).hasDeadline());
         const Clock::time_point soon = Clock::now() + std::chrono::seconds(5);
         EXPECT_EQ(StopToken::after(3600.0).until(soon).deadline(), soon);
         EXPECT_EQ(StopToken(nullptr, soon).until(soon + std::chrono::seconds(1)).deadline(), soon);
@@ -157,7 +150,7 @@ namespace flexroute
 
     TEST(EquilibriumStopTest, RaisedFlagEndsAColdSolveBeforeItsFirstStep)
     {
-        CosseratRod rod(straight(kElements), hose(), true);
+        CosseratRod rod(straight(kElements), test::hose(kRadius), true);
         rod.setContactField(&boxBelow());
         std::atomic<bool> flag{true};
         EquilibriumSolver solver;
@@ -174,7 +167,7 @@ namespace flexroute
 
     TEST(EquilibriumStopTest, ExpiredDeadlineEndsAWarmSolveWithoutTheColdFallback)
     {
-        CosseratRod rod(straight(kElements), hose(), true);
+        CosseratRod rod(straight(kElements), test::hose(kRadius), true);
         rod.setContactField(&boxBelow());
         EquilibriumSolver solver;  // coldFallback is on
         ASSERT_TRUE(solver.options().coldFallback);
@@ -189,7 +182,7 @@ namespace flexroute
         // Unstopped, the cold solve of the hose sagging onto the box takes many evaluations.
         std::atomic<bool> unused{false};
         InstrumentedBox counting(&unused, 0);
-        CosseratRod reference(straight(kElements), hose(), true);
+        CosseratRod reference(straight(kElements), test::hose(kRadius), true);
         reference.setContactField(&counting);
         EquilibriumSolver solver;
         const SolveReport full = solver.solve(reference);
@@ -203,7 +196,7 @@ namespace flexroute
         // one per node for the assembly that reports the returned state.
         std::atomic<bool> flag{false};
         InstrumentedBox trigger(&flag, total / 2);
-        CosseratRod rod(straight(kElements), hose(), true);
+        CosseratRod rod(straight(kElements), test::hose(kRadius), true);
         rod.setContactField(&trigger);
         const SolveReport stopped = solver.solve(rod, StopToken(&flag));
         EXPECT_EQ(stopped.status, SolveStatus::Cancelled) << stopped.message;
@@ -219,7 +212,7 @@ namespace flexroute
         // 41 queries of >= 0.1 ms per evaluation: well over 4 ms per Newton step.
         std::atomic<bool> unused{false};
         InstrumentedBox slow(&unused, 0, std::chrono::microseconds(100));
-        CosseratRod rod(straight(kElements), hose(), true);
+        CosseratRod rod(straight(kElements), test::hose(kRadius), true);
         rod.setContactField(&slow);
         EquilibriumSolver solver;
         const Clock::time_point start = Clock::now();
@@ -275,7 +268,7 @@ namespace flexroute
         EXPECT_EQ(calls, 0);
         EXPECT_EQ(result.evaluations, 0);
         EXPECT_TRUE(result.x == problem.start);
-        EXPECT_EQ(result.f, kInf);
+        EXPECT_EQ(result.f, kInfinity);
     }
 
     TEST(IpoptStopTest, FlagRaisedInTheObjectiveEndsAtTheLastIterate)
@@ -334,7 +327,7 @@ namespace flexroute
         EXPECT_EQ(result.termination, Termination::TimeLimit) << result.message;
         EXPECT_EQ(calls, 0);
         EXPECT_TRUE(result.x == problem.start);
-        EXPECT_EQ(result.f, kInf);
+        EXPECT_EQ(result.f, kInfinity);
     }
 
     TEST(RefinerStopTest, CancelledAtFullGravityReportsTheOptimisersBestFinishedDesign)
@@ -343,7 +336,7 @@ namespace flexroute
         // flag part way through Nelder–Mead.
         std::atomic<bool> unused{false};
         InstrumentedBox counting(&unused, 0);
-        CosseratRod reference(straight(kElements), hose(), true);
+        CosseratRod reference(straight(kElements), test::hose(kRadius), true);
         reference.setContactField(&counting);
         LocalRefinerOptions options;
         options.gravityStages = 1;
@@ -358,7 +351,7 @@ namespace flexroute
 
         std::atomic<bool> flag{false};
         InstrumentedBox trigger(&flag, total * 3 / 4);
-        CosseratRod rod(straight(kElements), hose(), true);
+        CosseratRod rod(straight(kElements), test::hose(kRadius), true);
         rod.setContactField(&trigger);
         const RefinementResult result =
             LocalRefiner(rod, clearanceCost, options).refine(minimizer, RefinementWeights{1.0, 1.0, 1.0}, &flag);
@@ -384,7 +377,7 @@ namespace flexroute
         // stage, so the only full-gravity configuration is q.
         std::atomic<bool> unused{false};
         InstrumentedBox slow(&unused, 0, std::chrono::microseconds(50));
-        CosseratRod rod(straight(kElements), hose(), true);
+        CosseratRod rod(straight(kElements), test::hose(kRadius), true);
         rod.setContactField(&slow);
         LocalRefinerOptions options;
         options.timeLimit = 0.4;
@@ -409,7 +402,7 @@ namespace flexroute
     {
         std::atomic<bool> unused{false};
         InstrumentedBox slow(&unused, 0, std::chrono::microseconds(100));
-        CosseratRod rod(straight(kElements), hose(), true);
+        CosseratRod rod(straight(kElements), test::hose(kRadius), true);
         rod.setContactField(&slow);
         LocalRefinerOptions options;
         options.timeLimit = 0.02;
@@ -430,7 +423,7 @@ namespace flexroute
         {
             std::atomic<bool> unused{false};
             InstrumentedBox slow(&unused, 0, std::chrono::microseconds(50));
-            CosseratRod rod(straight(kElements), hose(), true);
+            CosseratRod rod(straight(kElements), test::hose(kRadius), true);
             rod.setContactField(&slow);
             LocalRefiner refiner(rod, clearanceCost, LocalRefinerOptions{});
             NelderMead nelderMead;
@@ -448,7 +441,7 @@ namespace flexroute
 
     TEST(RefinerStopTest, RejectsANonPositiveTimeLimit)
     {
-        CosseratRod rod(straight(kElements), hose(), true);
+        CosseratRod rod(straight(kElements), test::hose(kRadius), true);
         for (const double limit : {0.0, -1.0, std::nan("")})
         {
             LocalRefinerOptions options;

@@ -10,41 +10,30 @@
 #include "flexroute/scenarios/MeshLoader.h"
 #include "flexroute/scenarios/ScenarioError.h"
 
+#include "ScenarioTestFiles.h"
+
 using flexroute::MeshLoader;
 using flexroute::ScenarioError;
 using flexroute::TriangleMesh;
 
 namespace
 {
-    const std::string kModels = "/usr/share/assimp/models";
+    using flexroute::scenariotest::kAssimpModels;
 
-    std::string writeFile(const std::string &name, const std::string &text)
+    std::string writeOff(const std::string &name, const std::string &text)
     {
-        const std::filesystem::path directory = std::filesystem::path(FLEXROUTE_BINARY_DIR) / "test-output" / "off";
-        std::filesystem::create_directories(directory);
-        const std::filesystem::path path = directory / name;
-        std::ofstream(path, std::ios::binary) << text;
-        return path.string();
+        return flexroute::scenariotest::writeTestFile("off", name, text);
     }
 
     TriangleMesh readText(const std::string &name, const std::string &text)
     {
-        return MeshLoader::readFile(writeFile(name, text), "obstacles[2].mesh");
+        return MeshLoader::readFile(writeOff(name, text), "obstacles[2].mesh");
     }
 
     /** The message of the ScenarioError that reading \e text raises ("" if none). */
-    std::string errorOf(const std::string &name, const std::string &text)
+    std::string offErrorOf(const std::string &name, const std::string &text)
     {
-        try
-        {
-            readText(name, text);
-        }
-        catch (const ScenarioError &error)
-        {
-            EXPECT_EQ(error.keyPath(), "obstacles[2].mesh.file");
-            return error.what();
-        }
-        return "";
+        return flexroute::scenariotest::meshErrorOf(writeOff(name, text), "obstacles[2].mesh");
     }
 
     const std::string kTetrahedron = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
@@ -77,7 +66,7 @@ TEST(OffReader, QuadsAreFannedAndExtraVertexAndFaceFieldsIgnored)
 
 TEST(OffReader, AssimpCubeModelIsTwelveTrianglesOfTheUnitCube)
 {
-    const TriangleMesh cube = MeshLoader::readFile(kModels + "/OFF/Cube.off", "obstacles[0].mesh");
+    const TriangleMesh cube = MeshLoader::readFile(kAssimpModels + "/OFF/Cube.off", "obstacles[0].mesh");
     EXPECT_EQ(cube.triangleCount(), 12u);  // six quads
     const Eigen::AlignedBox3d box = cube.boundingBox();
     EXPECT_EQ(box.min(), Eigen::Vector3d::Constant(-0.5));
@@ -97,9 +86,9 @@ TEST(OffReader, AssimpInvalidModelsFailWithTheirProblem)
         }
         return "";
     };
-    EXPECT_NE(messageOf(kModels + "/OFF/invalid.off").find("the counts promise 3 vertices and 4 faces but only 6 lines follow"), std::string::npos);
-    EXPECT_NE(messageOf(kModels + "/invalid/OutOfMemory.off").find("too large"), std::string::npos);
-    EXPECT_NE(messageOf(kModels + "/invalid/empty.off").find("empty"), std::string::npos);
+    EXPECT_NE(messageOf(kAssimpModels + "/OFF/invalid.off").find("the counts promise 3 vertices and 4 faces but only 6 lines follow"), std::string::npos);
+    EXPECT_NE(messageOf(kAssimpModels + "/invalid/OutOfMemory.off").find("too large"), std::string::npos);
+    EXPECT_NE(messageOf(kAssimpModels + "/invalid/empty.off").find("empty"), std::string::npos);
 }
 
 TEST(OffReader, MalformedFilesNameTheLineAndTheProblem)
@@ -125,7 +114,7 @@ TEST(OffReader, MalformedFilesNameTheLineAndTheProblem)
     };
     for (const Case &c : cases)
     {
-        const std::string message = errorOf(c.name, c.text);
+        const std::string message = offErrorOf(c.name, c.text);
         EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << ": " << message;
         EXPECT_NE(message.find(c.name), std::string::npos) << "the message names the file: " << message;
     }

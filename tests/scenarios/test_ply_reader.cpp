@@ -16,40 +16,29 @@
 #include "flexroute/scenarios/MeshLoader.h"
 #include "flexroute/scenarios/ScenarioError.h"
 
+#include "ScenarioTestFiles.h"
+
 using flexroute::MeshLoader;
 using flexroute::ScenarioError;
 using flexroute::TriangleMesh;
 
 namespace
 {
-    const std::string kModels = "/usr/share/assimp/models/PLY";
+    const std::string kPlyModels = flexroute::scenariotest::kAssimpModels + "/PLY";
 
-    std::string writeFile(const std::string &name, const std::string &bytes)
+    std::string writePly(const std::string &name, const std::string &bytes)
     {
-        const std::filesystem::path directory = std::filesystem::path(FLEXROUTE_BINARY_DIR) / "test-output" / "ply";
-        std::filesystem::create_directories(directory);
-        const std::filesystem::path path = directory / name;
-        std::ofstream(path, std::ios::binary) << bytes;
-        return path.string();
+        return flexroute::scenariotest::writeTestFile("ply", name, bytes);
     }
 
     TriangleMesh readBytes(const std::string &name, const std::string &bytes)
     {
-        return MeshLoader::readFile(writeFile(name, bytes), "obstacles[1].mesh");
+        return MeshLoader::readFile(writePly(name, bytes), "obstacles[1].mesh");
     }
 
-    std::string errorOf(const std::string &name, const std::string &bytes)
+    std::string plyErrorOf(const std::string &name, const std::string &bytes)
     {
-        try
-        {
-            readBytes(name, bytes);
-        }
-        catch (const ScenarioError &error)
-        {
-            EXPECT_EQ(error.keyPath(), "obstacles[1].mesh.file");
-            return error.what();
-        }
-        return "";
+        return flexroute::scenariotest::meshErrorOf(writePly(name, bytes), "obstacles[1].mesh");
     }
 
     /** Triangle count and box of \e path as assimp reads it (triangulated, degenerate faces kept). */
@@ -123,7 +112,7 @@ TEST(PlyReader, AssimpModelsMatchAssimpItself)
     // (pond.0.ply is left out: a point cloud, 69 bytes shorter than its header declares.)
     for (const char *name : {"Wuson.ply", "cube.ply", "cube_binary.ply", "cube_uv.ply", "float-color.ply"})
     {
-        const std::string path = kModels + "/" + name;
+        const std::string path = kPlyModels + "/" + name;
         const TriangleMesh mesh = MeshLoader::readFile(path, "obstacles[0].mesh");
         const auto [triangles, box] = assimpReference(path);
         EXPECT_EQ(mesh.triangleCount(), triangles) << name;  // the models hold no degenerate triangles
@@ -137,7 +126,7 @@ TEST(PlyReader, AssimpsMalformedIssue623ModelIsRejected)
     // Its vertex element declares a vertex_indices list that the vertex lines do not carry.
     try
     {
-        MeshLoader::readFile(kModels + "/issue623.ply", "obstacles[0].mesh");
+        MeshLoader::readFile(kPlyModels + "/issue623.ply", "obstacles[0].mesh");
         ADD_FAILURE() << "issue623.ply was accepted";
     }
     catch (const ScenarioError &error)
@@ -207,7 +196,7 @@ TEST(PlyReader, MalformedFilesNameTheProblem)
     };
     for (const Case &c : cases)
     {
-        const std::string message = errorOf(c.name, c.bytes);
+        const std::string message = plyErrorOf(c.name, c.bytes);
         EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << ": " << message;
         EXPECT_NE(message.find(c.name), std::string::npos) << "the message names the file: " << message;
     }

@@ -20,10 +20,12 @@
 #include "flexroute/scenarios/Scenario.h"
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/ScenarioReader.h"
+#include "flexroute/statespace/Constants.h"
 
 namespace fs = std::filesystem;
 using flexroute::BoxSpec;
 using flexroute::CylinderSpec;
+using flexroute::kPi;
 using flexroute::MeshSpec;
 using flexroute::ObstacleSpec;
 using flexroute::Scenario;
@@ -34,8 +36,6 @@ using flexroute::TorusSpec;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-
     const std::string kBase = R"(format: flexroute-scenario/1
 name: base
 component:

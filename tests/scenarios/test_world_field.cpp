@@ -18,16 +18,13 @@
 
 #include "WorldTestGeometry.h"
 
+#include "ScenarioTestFiles.h"
+
 using namespace flexroute;
 using Eigen::Vector3d;
 
 namespace
 {
-    std::string tempPath(const std::string &name)
-    {
-        return (std::filesystem::temp_directory_path() / ("flexroute_field_" + std::to_string(::getpid()) + "_" + name)).string();
-    }
-
     Scenario basicScenario()
     {
         Scenario s;
@@ -63,7 +60,7 @@ TEST(WorldField, FieldWithinStatedBoundOfExactDistance)
     s.bounds = Bounds{{-100, -60, -60}, {100, 60, 60}};
     s.obstacles.push_back({SphereSpec{{0, 0, 30}, 12.0}, "obstacles[0].sphere"});
     s.obstacles.push_back({TorusSpec{{0, 0, -25}, {0, 1, 0}, 20.0, 5.0}, "obstacles[1].torus"});
-    const std::string meshFile = tempPath("field.stl");
+    const std::string meshFile = scenariotest::tempPath("field", "field.stl");
     const std::vector<Vector3d> corners = worldtest::torusTriangles(15.0, 5.0, 20, 10);
     worldtest::writeBinaryStl(meshFile, corners);
     MeshSpec mesh;
@@ -172,7 +169,7 @@ TEST(WorldField, PortsAreValidated)
     // A missing mesh names the obstacle and the file.
     Scenario missing = basicScenario();
     MeshSpec mesh;
-    mesh.file = tempPath("does-not-exist.stl");
+    mesh.file = scenariotest::tempPath("field", "does-not-exist.stl");
     missing.obstacles.push_back({SphereSpec{{0, 0, 40}, 5.0}, "obstacles[0].sphere"});
     missing.obstacles.push_back({mesh, "obstacles[1].mesh"});
     error = errorKey(missing);
@@ -185,7 +182,7 @@ TEST(WorldField, ConcurrentQueriesEqualSequential)
     Scenario s = basicScenario();
     s.bounds = Bounds{{-100, -60, -60}, {100, 60, 60}};
     s.obstacles.push_back({SphereSpec{{0, 0, 20}, 15.0}, "obstacles[0].sphere"});
-    const std::string meshFile = tempPath("threads.stl");
+    const std::string meshFile = scenariotest::tempPath("field", "threads.stl");
     worldtest::writeBinaryStl(meshFile, worldtest::torusTriangles(20.0, 6.0, 24, 12));
     MeshSpec mesh;
     mesh.file = meshFile;

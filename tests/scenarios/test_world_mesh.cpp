@@ -15,17 +15,14 @@
 
 #include "WorldTestGeometry.h"
 
+#include "ScenarioTestFiles.h"
+
 using namespace flexroute;
 using Eigen::Vector3d;
 
 namespace
 {
-    const std::string kModels = "/usr/share/assimp/models";
-
-    std::string tempPath(const std::string &name)
-    {
-        return (std::filesystem::temp_directory_path() / ("flexroute_world_" + std::to_string(::getpid()) + "_" + name)).string();
-    }
+    using scenariotest::kAssimpModels;
 
     void expectSameBox(const Eigen::AlignedBox3d &a, const Eigen::AlignedBox3d &b, double tol)
     {
@@ -36,12 +33,12 @@ namespace
 
 TEST(WorldMesh, SameMeshInStlObjPlyOffAgrees)
 {
-    if (!std::filesystem::exists(kModels + "/STL/Wuson.stl"))
+    if (!std::filesystem::exists(kAssimpModels + "/STL/Wuson.stl"))
         GTEST_SKIP() << "assimp-testmodels not installed";
-    const TriangleMesh stl = MeshLoader::readFile(kModels + "/STL/Wuson.stl", "obstacles[0].mesh");
-    const TriangleMesh obj = MeshLoader::readFile(kModels + "/OBJ/WusonOBJ.obj", "obstacles[1].mesh");
-    const TriangleMesh ply = MeshLoader::readFile(kModels + "/PLY/Wuson.ply", "obstacles[2].mesh");
-    const TriangleMesh off = MeshLoader::readFile(kModels + "/OFF/Wuson.off", "obstacles[3].mesh");
+    const TriangleMesh stl = MeshLoader::readFile(kAssimpModels + "/STL/Wuson.stl", "obstacles[0].mesh");
+    const TriangleMesh obj = MeshLoader::readFile(kAssimpModels + "/OBJ/WusonOBJ.obj", "obstacles[1].mesh");
+    const TriangleMesh ply = MeshLoader::readFile(kAssimpModels + "/PLY/Wuson.ply", "obstacles[2].mesh");
+    const TriangleMesh off = MeshLoader::readFile(kAssimpModels + "/OFF/Wuson.off", "obstacles[3].mesh");
     EXPECT_GT(stl.triangleCount(), 1000u);
     EXPECT_EQ(obj.triangleCount(), stl.triangleCount());
     EXPECT_EQ(ply.triangleCount(), stl.triangleCount());
@@ -54,7 +51,7 @@ TEST(WorldMesh, SameMeshInStlObjPlyOffAgrees)
 
 TEST(WorldMesh, DirectBinaryStlMatchesAsciiStl)
 {
-    const std::string binary = kModels + "/STL/Spider_binary.stl", ascii = kModels + "/STL/Spider_ascii.stl";
+    const std::string binary = kAssimpModels + "/STL/Spider_binary.stl", ascii = kAssimpModels + "/STL/Spider_ascii.stl";
     if (!std::filesystem::exists(binary))
         GTEST_SKIP() << "assimp-testmodels not installed";
     ASSERT_TRUE(MeshLoader::isBinaryStl(binary));
@@ -67,14 +64,14 @@ TEST(WorldMesh, DirectBinaryStlMatchesAsciiStl)
 
 TEST(WorldMesh, TwoCylinderEngineGlbLoads)
 {
-    const std::string glb = kModels + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
+    const std::string glb = kAssimpModels + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
     if (!std::filesystem::exists(glb))
         GTEST_SKIP() << "assimp-testmodels not installed";
     const TriangleMesh engine = MeshLoader::readFile(glb, "obstacles[0].mesh");
     EXPECT_GT(engine.triangleCount(), 10000u);
     EXPECT_TRUE(engine.boundingBox().sizes().allFinite());
     EXPECT_GT(engine.boundingBox().sizes().minCoeff(), 0.0);
-    const TriangleMesh gltf = MeshLoader::readFile(kModels + "/glTF2/BoxTextured-glTF/BoxTextured.gltf", "obstacles[1].mesh");
+    const TriangleMesh gltf = MeshLoader::readFile(kAssimpModels + "/glTF2/BoxTextured-glTF/BoxTextured.gltf", "obstacles[1].mesh");
     EXPECT_EQ(gltf.triangleCount(), 12u);  // a cube
 }
 
@@ -93,20 +90,20 @@ TEST(WorldMesh, ErrorsNameKeyPathAndFile)
             EXPECT_NE(std::string(e.what()).find(needle), std::string::npos) << e.what();
         }
     };
-    expectError(tempPath("missing.stl"), "does not exist");
+    expectError(scenariotest::tempPath("world", "missing.stl"), "does not exist");
     // Only degenerate triangles (repeated corners, collinear corners): no triangles remain.
-    const std::string degenerate = tempPath("degenerate.stl");
+    const std::string degenerate = scenariotest::tempPath("world", "degenerate.stl");
     worldtest::writeBinaryStl(degenerate, {{0, 0, 0}, {0, 0, 0}, {1, 0, 0}, {0, 0, 0}, {1, 1, 1}, {2, 2, 2}});
     expectError(degenerate, "no triangles");
-    const std::string emptyAscii = tempPath("empty.stl");
+    const std::string emptyAscii = scenariotest::tempPath("world", "empty.stl");
     std::ofstream(emptyAscii) << "solid empty\nendsolid empty\n";
     EXPECT_THROW(MeshLoader::readFile(emptyAscii, "obstacles[4].mesh"), ScenarioError);
-    const std::string garbage = tempPath("garbage.obj");
+    const std::string garbage = scenariotest::tempPath("world", "garbage.obj");
     std::ofstream(garbage) << "this is not a mesh\n";
     EXPECT_THROW(MeshLoader::readFile(garbage, "obstacles[4].mesh"), ScenarioError);
-    if (std::filesystem::exists(kModels + "/invalid/empty.obj"))
+    if (std::filesystem::exists(kAssimpModels + "/invalid/empty.obj"))
     {
-        EXPECT_THROW(MeshLoader::readFile(kModels + "/invalid/empty.obj", "obstacles[4].mesh"), ScenarioError);
+        EXPECT_THROW(MeshLoader::readFile(kAssimpModels + "/invalid/empty.obj", "obstacles[4].mesh"), ScenarioError);
     }
     for (const auto &f : {degenerate, emptyAscii, garbage})
         std::remove(f.c_str());
@@ -114,7 +111,7 @@ TEST(WorldMesh, ErrorsNameKeyPathAndFile)
 
 TEST(WorldMesh, DegenerateTrianglesAreDroppedAndPlacementIsScaleRotateTranslate)
 {
-    const std::string path = tempPath("placed.stl");
+    const std::string path = scenariotest::tempPath("world", "placed.stl");
     // One good triangle, one zero-area triangle.
     worldtest::writeBinaryStl(path, {{1, 0, 0}, {0, 2, 0}, {0, 0, 3}, {1, 1, 1}, {1, 1, 1}, {2, 2, 2}});
     MeshSpec spec;

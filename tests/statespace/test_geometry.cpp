@@ -4,22 +4,26 @@
 #include <cmath>
 #include <string>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/ConstructionSegment.h"
 #include "flexroute/statespace/Errors.h"
 #include "flexroute/statespace/ManufacturingRules.h"
 #include "flexroute/statespace/Pose.h"
 
+#include "StatespaceTestSupport.h"
+
 using flexroute::ConstructionSegment;
 using flexroute::CurvePiece;
 using flexroute::InvalidArgument;
+using flexroute::kPi;
 using flexroute::ManufacturingRules;
 using flexroute::Pose;
+using flexroute::test::X;
+using flexroute::test::Y;
+using flexroute::test::Z;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-    const Eigen::Vector3d X(1, 0, 0), Y(0, 1, 0), Z(0, 0, 1);
-
     /** Runs \e f, expects InvalidArgument whose message contains \e needle. */
     template <typename F>
     void expectInvalid(F f, const std::string &needle)

@@ -14,17 +14,21 @@
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/rrt/RRTConnect.h>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 #include "flexroute/statespace/RouteMotionValidator.h"
 #include "flexroute/statespace/RouteStateSpace.h"
+
+#include "StatespaceTestSupport.h"
+
+using flexroute::kPi;
+using flexroute::test::positionOf;
 
 namespace ob = ompl::base;
 namespace og = ompl::geometric;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-
     using flexroute::ManufacturingRules;
     using flexroute::Route;
     using flexroute::RouteMotionValidator;
@@ -61,11 +65,6 @@ namespace
             if (sample.position.x() > limit)
                 return false;
         return true;
-    }
-
-    Eigen::Vector3d positionOf(const ob::State *s)
-    {
-        return RouteStateSpace::getPose(s).position;
     }
 
     TEST(RouteMotionValidator, RejectsOtherStateSpacesByName)

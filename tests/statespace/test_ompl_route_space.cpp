@@ -9,16 +9,20 @@
 
 #include <ompl/base/ScopedState.h>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 #include "flexroute/statespace/RouteStateSpace.h"
+
+#include "StatespaceTestSupport.h"
+
+using flexroute::kInfinity;
+using flexroute::kPi;
+using flexroute::test::positionOf;
 
 namespace ob = ompl::base;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-    constexpr double kInf = std::numeric_limits<double>::infinity();
-
     using flexroute::ManufacturingRules;
     using flexroute::RouteStateSpace;
     using flexroute::SteeredPath;
@@ -39,11 +43,6 @@ namespace
     void setPose(RouteState &s, const Eigen::Vector3d &p, const Eigen::Vector3d &d)
     {
         RouteStateSpace::setPose(s.get(), p, d);
-    }
-
-    Eigen::Vector3d positionOf(const ob::State *s)
-    {
-        return RouteStateSpace::getPose(s).position;
     }
 
     Eigen::Vector3d directionOf(const ob::State *s)
@@ -195,7 +194,7 @@ namespace
             const double d = space->distance(a.get(), b.get());
             if (!connected)
             {
-                EXPECT_EQ(d, kInf);
+                EXPECT_EQ(d, kInfinity);
                 EXPECT_TRUE(space->steeredRoute(a.get(), b.get()).empty());
                 continue;
             }
@@ -401,7 +400,7 @@ namespace
         setPose(a, {0, 0, 0}, {1, 0, 0});
         setPose(b, {1, 0, 0}, {-1, 0, 0});
         ASSERT_FALSE(space->steer(a.get(), b.get()).connected());
-        EXPECT_EQ(space->distance(a.get(), b.get()), kInf);
+        EXPECT_EQ(space->distance(a.get(), b.get()), kInfinity);
         space->interpolate(a.get(), b.get(), 0.5, out.get());
         EXPECT_TRUE(bitEqual(*space, out.get(), a.get()));
         space->interpolate(a.get(), b.get(), 1.0, out.get());

@@ -10,16 +10,17 @@
 #include <ompl/util/Console.h>
 #include <ompl/util/RandomNumbers.h>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 #include "flexroute/statespace/PoseStateSpace.h"
 #include "flexroute/statespace/S2StateSpace.h"
+
+using flexroute::kPi;
 
 namespace ob = ompl::base;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-
     /** Fixes OMPL's global seed before any sampler exists, for every OMPL test of this executable. */
     class OmplSeedEnvironment : public ::testing::Environment
     {

@@ -4,20 +4,23 @@
 #include <cmath>
 #include <string>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 #include "flexroute/statespace/Route.h"
 
+#include "StatespaceTestSupport.h"
+
 using flexroute::ConstructionSegment;
 using flexroute::InvalidArgument;
+using flexroute::kPi;
 using flexroute::ManufacturingRules;
 using flexroute::Route;
 using flexroute::RuleViolation;
+using flexroute::test::X;
+using flexroute::test::Y;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
-    const Eigen::Vector3d X(1, 0, 0), Y(0, 1, 0);
-
     /** A hand-built planar route:
         line 20 along x; bend at corner (100,0,0) x->y, r 20 (legs 60 and 30); line 40 along y;
         bend at corner (100,150,0) y->x, r 10 (legs 50 and 15). Runs: first 80, interior 120, last 15. */

@@ -5,11 +5,13 @@
 #include <random>
 #include <string>
 
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
 #include "flexroute/statespace/Steering.h"
 
 using flexroute::ConstructionSegment;
 using flexroute::InvalidArgument;
+using flexroute::kPi;
 using flexroute::ManufacturingRules;
 using flexroute::Pose;
 using flexroute::Route;
@@ -18,7 +20,6 @@ using flexroute::Steering;
 
 namespace
 {
-    constexpr double kPi = 3.14159265358979323846;
     // The sanitized build (FLEXROUTE_SANITIZED, about 5x slower) checks the same assertions on a
     // fifth of the random pairs in the two heaviest tests (the thresholds scale with the count).
 #ifdef FLEXROUTE_SANITIZED

@@ -19,12 +19,12 @@
 
 #include "flexroute/scenarios/Scenario.h"
 #include "flexroute/scenarios/World.h"
+#include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/ConstructionSegment.h"
 #include "flexroute/statespace/Route.h"
 
 namespace flexroute::test
 {
-    constexpr double kPi = 3.14159265358979323846;
 
     /** Corners P0 = 0, P1 = (100,0,0), P2 = (100,100,0), P3 = (100,100,100), P4 = (0,100,100):
         +x, then +y (plane normal +z), then +z (normal +x), then −x (normal −y); CLR 20, 90° bends.

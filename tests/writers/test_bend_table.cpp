@@ -8,7 +8,7 @@
 #include "flexroute/writers/BendTable.h"
 
 using namespace flexroute;
-using flexroute::test::kPi;
+using flexroute::kPi;
 
 TEST(BendTable, ThreeBendsInDifferentPlanesMatchHandComputedLRA)
 {

@@ -52,7 +52,7 @@ TEST(VerifyRoute, CorrectHandMadeRoutePasses)
     for (const char *name : {"status", "segments", "ports", "continuity", "bend radii", "straight runs", "collision",
                              "bounds", "figures", "samples"})
         ASSERT_NE(check(report, name), nullptr) << name;
-    EXPECT_NEAR(report.length, 280.0 + 30.0 * test::kPi, 1e-9);
+    EXPECT_NEAR(report.length, 280.0 + 30.0 * kPi, 1e-9);
     EXPECT_EQ(report.arcCount, 3);
     EXPECT_DOUBLE_EQ(report.minStraightLength, 60.0);  // interior 60, ends 2 × 80
     EXPECT_GE(report.denseSamples, static_cast<std::size_t>(report.length / 0.25));
@@ -86,7 +86,7 @@ TEST(VerifyRoute, KinkIsCaught)
     const VerificationReport report = verifyRoute(f.scenario, *f.world, f.json);
     ASSERT_FALSE(check(report, "continuity")->passed) << report.text();
     const RouteViolation *v = firstViolation(report, "continuity");
-    EXPECT_NEAR(v->actual, std::atan2(5.0, 80.0) * 180.0 / test::kPi, 1e-6);  // kink in degrees
+    EXPECT_NEAR(v->actual, std::atan2(5.0, 80.0) * 180.0 / kPi, 1e-6);  // kink in degrees
     EXPECT_FALSE(check(report, "ports")->passed);
 }
 

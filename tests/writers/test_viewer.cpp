@@ -147,7 +147,7 @@ TEST(Viewer, ClusteringRespectsTheBudgetAndStaysOnTheSurface)
     std::vector<Eigen::Vector3d> corners;
     const int nu = 200, nv = 100;
     auto point = [](int i, int j) {
-        const double u = 2 * test::kPi * i / nu, v = test::kPi * j / nv;
+        const double u = 2 * kPi * i / nu, v = kPi * j / nv;
         return Eigen::Vector3d(50 * std::sin(v) * std::cos(u), 50 * std::sin(v) * std::sin(u), 50 * std::cos(v));
     };
     for (int i = 0; i < nu; ++i)
