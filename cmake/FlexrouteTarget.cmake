@@ -6,6 +6,11 @@ function(flexroute_compile_options target)
   if(FLEXROUTE_WERROR)
     target_compile_options(${target} PRIVATE -Werror)
   endif()
+  # -Wsubobject-linkage flags anonymous-namespace types used by classes of a header; in a unity
+  # build (.ci turns it on) every source is included like a header, so each test fixture would warn.
+  if(CMAKE_UNITY_BUILD AND CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+    target_compile_options(${target} PRIVATE -Wno-subobject-linkage)
+  endif()
 endfunction()
 
 # flexroute_library(NAME SOURCES... DEPS...) declares flexroute_<name> with alias flexroute::<name>,
