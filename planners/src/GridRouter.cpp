@@ -73,6 +73,8 @@ namespace flexroute
                           &GridRouter::getDirectionResolution, "1:1:3");
         declareParam<int>("strategy", this, &GridRouter::setStrategy, &GridRouter::getStrategy, "0:1:4");
         declareParam<bool>("sweep", this, &GridRouter::setSweep, &GridRouter::getSweep, "0,1");
+        declareParam<bool>("lazy_edge_tests", this, &GridRouter::setLazyEdgeTests, &GridRouter::getLazyEdgeTests,
+                           "0,1");
         declareParam<double>("weight_length", this, &GridRouter::setLengthWeight, &GridRouter::getLengthWeight,
                              "0.:0.1:10.");
         declareParam<double>("weight_clearance", this, &GridRouter::setClearanceWeight,

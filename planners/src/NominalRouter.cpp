@@ -136,11 +136,13 @@ namespace flexroute
             spec.strategy = strategy;
             spec.sweep = sweep_.get();
             spec.threshold = threshold;
+            spec.lazyEdgeTests = settings_.lazyEdgeTests;
             control.exclusionFactor = mu;
             RoadmapSearch search(*roadmap_, spec);
             outcome = search.run(control);
             ++stats.searches;
             stats.heapExtractions += outcome.extractions;
+            stats.collidingExtractions += outcome.collidingExtractions;
             stats.heapSize = outcome.heapSize;
             stats.nodesTouched += outcome.nodesTouched;
             stats.exclusionFactor = mu;

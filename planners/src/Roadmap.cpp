@@ -67,34 +67,81 @@ namespace flexroute
         return stencil_.edges(directionOf(node))[k].segment.translated(grid_.position(point));
     }
 
-    double Roadmap::edgeCost(std::uint32_t slot, int k)
+    std::size_t Roadmap::cacheIndex(std::uint32_t slot, int k)
     {
         const std::size_t perBlock = static_cast<std::size_t>(stencil_.edgesPerDirection());
         std::uint32_t &block = cacheBlock_[slot - 2];
         if (block == kNoSlot)
         {
             block = static_cast<std::uint32_t>(validity_.size() / perBlock);
-            validity_.resize(validity_.size() + perBlock, 0);
+            validity_.resize(validity_.size() + perBlock, kUnknown);
             if (settings_.weights.clearance > 0.0)
                 clearance_.resize(clearance_.size() + perBlock, 0.0);
         }
-        const std::size_t at = static_cast<std::size_t>(block) * perBlock + static_cast<std::size_t>(k);
-        if (validity_[at] == 0)
+        return static_cast<std::size_t>(block) * perBlock + static_cast<std::size_t>(k);
+    }
+
+    void Roadmap::costEdge(std::uint32_t slot, int k, std::size_t at)
+    {
+        const ConstructionSegment segment = placedEdge(nodeOfSlot(slot), k);
+        if (!insideBounds(segment))
         {
-            const ConstructionSegment segment = placedEdge(nodeOfSlot(slot), k);
-            ++edgesChecked_;
-            const bool free = insideBounds(segment) && environment_.isSegmentFree(segment);
-            validity_[at] = free ? 1 : 2;
-            if (free && settings_.weights.clearance > 0.0)
-                clearance_[at] = clearanceIntegral(segment);
+            validity_[at] = kBlocked;
+            return;
         }
-        if (validity_[at] == 2)
+        validity_[at] = kCosted;
+        if (settings_.weights.clearance > 0.0)
+            clearance_[at] = clearanceIntegral(segment);
+    }
+
+    void Roadmap::testEdge(std::uint32_t slot, int k, std::size_t at)
+    {
+        const std::uint8_t state = validity_[at];
+        if (state == kFree || state == kBlocked)
+            return;
+        const ConstructionSegment segment = placedEdge(nodeOfSlot(slot), k);
+        if (state == kUnknown && !insideBounds(segment))
+        {
+            validity_[at] = kBlocked;
+            return;
+        }
+        ++edgesChecked_;
+        const bool free = environment_.isSegmentFree(segment);
+        if (free && state == kUnknown && settings_.weights.clearance > 0.0)
+            clearance_[at] = clearanceIntegral(segment);
+        validity_[at] = free ? kFree : kBlocked;
+    }
+
+    double Roadmap::cachedCost(std::uint32_t slot, int k, std::size_t at) const
+    {
+        if (validity_[at] == kBlocked)
             return kInfinity;
-        const int direction = directionOf(nodeOfSlot(slot));
-        double cost = lowerBound_[direction][k];
+        double cost = lowerBound_[directionOf(nodeOfSlot(slot))][k];
         if (settings_.weights.clearance > 0.0)
             cost += settings_.weights.clearance * area_ * clearance_[at];
         return cost;
+    }
+
+    double Roadmap::edgeCost(std::uint32_t slot, int k)
+    {
+        const std::size_t at = cacheIndex(slot, k);
+        testEdge(slot, k, at);
+        return cachedCost(slot, k, at);
+    }
+
+    double Roadmap::untestedEdgeCost(std::uint32_t slot, int k)
+    {
+        const std::size_t at = cacheIndex(slot, k);
+        if (validity_[at] == kUnknown)
+            costEdge(slot, k, at);
+        return cachedCost(slot, k, at);
+    }
+
+    bool Roadmap::edgeFree(std::uint32_t slot, int k)
+    {
+        const std::size_t at = cacheIndex(slot, k);
+        testEdge(slot, k, at);
+        return validity_[at] == kFree;
     }
 
     double Roadmap::clearanceIntegral(const ConstructionSegment &segment) const

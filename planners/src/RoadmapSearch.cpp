@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "flexroute/statespace/Constants.h"
 #include "flexroute/statespace/Errors.h"
@@ -37,7 +38,8 @@ namespace flexroute
     }  // namespace
 
     RoadmapSearch::RoadmapSearch(Roadmap &roadmap, const SearchSpec &spec)
-      : roadmap_(roadmap), spec_(spec), startPosition_(roadmap.start().position), goalPosition_(roadmap.goal().position)
+      : roadmap_(roadmap), spec_(spec), startPosition_(roadmap.start().position), goalPosition_(roadmap.goal().position),
+        lazy_(spec.lazyEdgeTests && !isBidirectional(spec.strategy))
     {
         if (!spec.sweep && (heuristicKind(spec.strategy) == 2 || std::isfinite(spec.threshold)))
             throw InvalidArgument(std::string("search strategy ") + toString(spec.strategy) +
@@ -51,6 +53,7 @@ namespace flexroute
         side.parent.assign(n, 0);
         side.via.assign(n, kNoVia);
         side.closed.assign(n, 0);
+        side.testOnRelax.assign(n, 0);
         side.heap.clear();
         side.forward = forward;
         side.heuristic = heuristic;
@@ -68,6 +71,7 @@ namespace flexroute
         side.parent.resize(size, 0);
         side.via.resize(size, kNoVia);
         side.closed.resize(size, 0);
+        side.testOnRelax.resize(size, 0);
     }
 
     double RoadmapSearch::heuristic(const Side &side, std::uint32_t slot) const
@@ -127,7 +131,7 @@ namespace flexroute
             const std::vector<PortConnection> &connections = roadmap_.startConnections();
             for (std::size_t i = 0; i < connections.size(); ++i)
             {
-                // Unidirectional: tested when the node is extracted (startConnectionHolds).
+                // Unidirectional: tested when the node is extracted (parentStepHolds).
                 if ((other && !roadmap_.startConnectionFree(static_cast<int>(i))) ||
                     excluded(roadmap_.pointOf(connections[i].node), outcome))
                     continue;
@@ -162,7 +166,8 @@ namespace flexroute
             if (v != Roadmap::kNoSlot &&
                 (side.closed[v] || side.g[u] + roadmap_.edgeLowerBound(direction, ki) >= side.g[v]))
                 continue;
-            const double cost = roadmap_.edgeCost(u, ki);
+            const bool untested = lazy_ && (v == Roadmap::kNoSlot || !side.testOnRelax[v]);
+            const double cost = untested ? roadmap_.untestedEdgeCost(u, ki) : roadmap_.edgeCost(u, ki);
             if (cost == kInfinity)
                 continue;
             if (v == Roadmap::kNoSlot)
@@ -236,17 +241,66 @@ namespace flexroute
                   portVia(i), outcome);
     }
 
-    bool RoadmapSearch::startConnectionHolds(Side &side, std::uint32_t u)
+    bool RoadmapSearch::parentStepHolds(const Side &side, std::uint32_t u)
     {
-        if (u < 2 || side.parent[u] != Roadmap::kStartSlot || side.via[u] > -2)
-            return true;
-        if (roadmap_.startConnectionFree(portIndex(side.via[u])))
-            return true;
-        // The node's cost came from a colliding port connection: forget it, so that it can still be
-        // reached through the roadmap.
+        if (u < 2)
+            return true;  // goal connections are tested before they are relaxed, the direct one is free
+        const std::int32_t via = side.via[u];
+        if (via >= 0)
+            return roadmap_.edgeFree(side.parent[u], via);
+        if (via <= -2)
+            return roadmap_.startConnectionFree(portIndex(via));
+        return true;
+    }
+
+    void RoadmapSearch::repair(Side &side, std::uint32_t u)
+    {
+        // u's cost rested on a step that collides. Every closed predecessor has offered u a cost
+        // (possibly turned away then, as u looked cheaper): u takes the cheapest of those whose step
+        // is free, testing them in order of cost. From now on u's incoming edges are tested when
+        // relaxed, so a node that collides with every step is extracted at most once in vain.
         side.g[u] = kInfinity;
         side.via[u] = kNoVia;
-        return false;
+        side.testOnRelax[u] = 1;
+        struct Offer
+        {
+            double cost;
+            std::uint32_t from;
+            std::int32_t via;
+        };
+        std::vector<Offer> offers;
+        const std::uint64_t node = roadmap_.nodeOfSlot(u);
+        const SpatialGrid &grid = roadmap_.grid();
+        const Eigen::Vector3i q = grid.coordinates(roadmap_.pointOf(node));
+        const Stencil &stencil = roadmap_.stencil();
+        for (const Stencil::EdgeRef &ref : stencil.incoming(roadmap_.directionOf(node)))
+        {
+            const Eigen::Vector3i p = q - stencil.edge(ref).offset;
+            if (!grid.contains(p))
+                continue;
+            const std::uint32_t v = roadmap_.findSlot(roadmap_.nodeId(grid.index(p), ref.dirIn));
+            if (v == Roadmap::kNoSlot || !side.closed[v])
+                continue;
+            const double cost = side.g[v] + roadmap_.untestedEdgeCost(v, ref.index);
+            if (cost < kInfinity)
+                offers.push_back({cost, v, ref.index});
+        }
+        const int i = roadmap_.startConnectionIndex(node);
+        if (i >= 0)
+            offers.push_back({roadmap_.startConnections()[static_cast<std::size_t>(i)].cost, Roadmap::kStartSlot, portVia(i)});
+        std::stable_sort(offers.begin(), offers.end(), [](const Offer &a, const Offer &b) { return a.cost < b.cost; });
+        for (const Offer &offer : offers)
+        {
+            side.parent[u] = offer.from;
+            side.via[u] = offer.via;
+            if (parentStepHolds(side, u))
+            {
+                side.g[u] = offer.cost;
+                side.heap.push(u, offer.cost + heuristic(side, u));
+                return;
+            }
+        }
+        side.via[u] = kNoVia;
     }
 
     std::vector<RouteStep> RoadmapSearch::forwardSteps(const Side &side, std::uint32_t to) const
@@ -304,7 +358,7 @@ namespace flexroute
 
     std::size_t RoadmapSearch::memoryBytes(const Side &side) const
     {
-        return side.g.capacity() * (sizeof(double) + sizeof(std::uint32_t) + sizeof(std::int32_t) + 1) +
+        return side.g.capacity() * (sizeof(double) + sizeof(std::uint32_t) + sizeof(std::int32_t) + 2) +
                side.heap.memoryBytes();
     }
 
@@ -371,9 +425,13 @@ namespace flexroute
                     break;
                 }
                 const std::uint32_t u = forward.heap.pop();
-                ++outcome.extractions;
-                if (!startConnectionHolds(forward, u))
+                if (!parentStepHolds(forward, u))
+                {
+                    ++outcome.collidingExtractions;
+                    repair(forward, u);
                     continue;
+                }
+                ++outcome.extractions;
                 forward.closed[u] = 1;
                 if (u == Roadmap::kGoalSlot)
                 {

@@ -115,12 +115,15 @@ TEST(GridRouter, ParametersAreDeclared)
     auto si = std::make_shared<ob::SpaceInformation>(space);
     GridRouter planner(si, scene.environment(), settings);
     for (const char *name : {"grid_spacing", "direction_resolution", "strategy", "sweep", "weight_length",
-                             "weight_clearance", "weight_segments", "exclusion_start", "exclusion_step"})
+                             "weight_clearance", "weight_segments", "exclusion_start", "exclusion_step",
+                             "lazy_edge_tests"})
         EXPECT_TRUE(planner.params().hasParam(name)) << name;
     EXPECT_TRUE(planner.params().setParam("grid_spacing", "20"));
     EXPECT_EQ(planner.getGridSpacing(), 20.0);
     EXPECT_TRUE(planner.params().setParam("strategy", "1"));
     EXPECT_EQ(planner.settings().strategy, SearchStrategy::BiDijkstra);
+    EXPECT_TRUE(planner.params().setParam("lazy_edge_tests", "0"));
+    EXPECT_FALSE(planner.settings().lazyEdgeTests);
     EXPECT_THROW(planner.setStrategy(7), InvalidArgument);
 
     auto plain = std::make_shared<ob::SpaceInformation>(std::make_shared<PoseStateSpace>());

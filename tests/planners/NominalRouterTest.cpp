@@ -2,6 +2,7 @@
 
 #include <atomic>
 #include <cmath>
+#include <cstdio>
 #include <functional>
 #include <map>
 #include <queue>
@@ -199,6 +200,7 @@ namespace
         SearchStrategy strategy;
         bool sweep;
         bool offGrid;
+        bool lazy{true};  // RouterSettings::lazyEdgeTests (only unidirectional strategies differ)
     };
 
     Scene sceneNamed(const std::string &name)
@@ -221,7 +223,8 @@ TEST_P(StrategyVsBruteForce, CostMatchesExhaustiveDijkstra)
     const Case c = GetParam();
     const Scene scene = sceneNamed(c.scene);
     const Ports ports = c.offGrid ? offGridPorts() : onGridPorts();
-    const RouterSettings settings = smallSettings(c.strategy, c.sweep);
+    RouterSettings settings = smallSettings(c.strategy, c.sweep);
+    settings.lazyEdgeTests = c.lazy;
     static std::map<std::string, double> optimumCache;
     const std::string key = std::string(c.scene) + (c.offGrid ? "-off" : "-on");
     if (!optimumCache.count(key))
@@ -263,13 +266,17 @@ namespace
         for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::BiDijkstra, SearchStrategy::AStarEuclid,
                                  SearchStrategy::AStarSweep, SearchStrategy::BiAStar})
             cases.push_back({"wall", s, true, true});
+        for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::AStarEuclid, SearchStrategy::AStarSweep})
+            for (bool sweep : {false, true})
+                cases.push_back({"wall", s, sweep, false, false});
         return cases;
     }
 
     std::string caseName(const ::testing::TestParamInfo<Case> &info)
     {
         std::string name = std::string(info.param.scene) + "_" + toString(info.param.strategy) +
-                           (info.param.sweep ? "_sweep" : "_nosweep") + (info.param.offGrid ? "_offgrid" : "");
+                           (info.param.sweep ? "_sweep" : "_nosweep") + (info.param.offGrid ? "_offgrid" : "") +
+                           (info.param.lazy ? "" : "_eager");
         for (char &ch : name)
             if (ch == '-')
                 ch = '_';
@@ -416,16 +423,51 @@ TEST(NominalRouter, ClearanceWeightedCostMatchesExhaustiveDijkstra)
     const Scene scene = test::wallScene();
     const Ports ports = onGridPorts();
     for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::AStarEuclid})
-    {
-        RouterSettings settings = smallSettings(s, false);
-        settings.weights = RoutingWeights{1.0, 0.02, 0.0};
-        const double optimum = bruteForceCost(scene, ports, settings);
-        NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
-        const RouterResult result = router.solve();
-        expectValidRoute(result, scene, ports, settings);
-        EXPECT_NEAR(result.cost, optimum, 1e-9 * optimum);
-        EXPECT_GT(result.cost, result.route.length());  // the clearance term is there
-    }
+        for (bool lazy : {true, false})
+        {
+            RouterSettings settings = smallSettings(s, false);
+            settings.weights = RoutingWeights{1.0, 0.02, 0.0};
+            settings.lazyEdgeTests = lazy;
+            const double optimum = bruteForceCost(scene, ports, settings);
+            NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
+            const RouterResult result = router.solve();
+            expectValidRoute(result, scene, ports, settings);
+            EXPECT_NEAR(result.cost, optimum, 1e-9 * optimum);
+            EXPECT_GT(result.cost, result.route.length());  // the clearance term is there
+        }
+}
+
+TEST(NominalRouter, LazyEdgeTestsCloseTheSameNodesWithFewerTubeTests)
+{
+    // Testing only the step a node is extracted through (and, once a step into a node collided,
+    // its steps on relaxation) closes every node with the cost eager testing gives it, so the
+    // route, its cost and N_E are the same; the tube tests are a fraction.
+    const Scene scene = test::wallScene();
+    const Ports ports = onGridPorts();
+    std::uint64_t lazyTests = 0, eagerTests = 0;
+    for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::AStarEuclid, SearchStrategy::AStarSweep})
+        for (bool sweep : {false, true})
+        {
+            RouterSettings settings = smallSettings(s, sweep);
+            settings.lazyEdgeTests = false;
+            const RouterResult eager = NominalRouter(scene.environment(), ports.start, ports.goal, settings).solve();
+            settings.lazyEdgeTests = true;
+            const RouterResult lazy = NominalRouter(scene.environment(), ports.start, ports.goal, settings).solve();
+            const std::string label = std::string(toString(s)) + (sweep ? " +sweep" : "");
+            ASSERT_TRUE(eager.solved() && lazy.solved()) << label;
+            EXPECT_EQ(lazy.cost, eager.cost) << label;
+            EXPECT_EQ(lazy.stats.heapExtractions, eager.stats.heapExtractions) << label;
+            EXPECT_GT(lazy.stats.collidingExtractions, 0u) << label << ": the wall must block some first choices";
+            EXPECT_LT(lazy.stats.edgesChecked, eager.stats.edgesChecked) << label;
+            lazyTests += lazy.stats.edgesChecked;
+            eagerTests += eager.stats.edgesChecked;
+            std::printf("[lazy edge tests] %s: tube tests %llu lazy vs %llu eager, N_E %llu, colliding %llu\n",
+                        label.c_str(), static_cast<unsigned long long>(lazy.stats.edgesChecked),
+                        static_cast<unsigned long long>(eager.stats.edgesChecked),
+                        static_cast<unsigned long long>(lazy.stats.heapExtractions),
+                        static_cast<unsigned long long>(lazy.stats.collidingExtractions));
+        }
+    EXPECT_LT(3 * lazyTests, eagerTests) << "under a third of the tube tests over the six searches";
 }
 
 TEST(Roadmap, ClearanceIntegralIsExactForQuadraticFields)

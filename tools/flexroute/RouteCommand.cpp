@@ -154,6 +154,7 @@ namespace flexroute::cli
                     {"heap_size", stats.heapSize},
                     {"roadmap_nodes", stats.roadmapNodes},
                     {"edges_checked", stats.edgesChecked},
+                    {"colliding_extractions", stats.collidingExtractions},
                     {"route_nodes", stats.routeNodes},
                     {"exclusion_factor", stats.exclusionFactor},
                     {"time",

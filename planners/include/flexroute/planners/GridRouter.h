@@ -73,6 +73,9 @@ namespace flexroute
         /** \brief Exclusion by the R³ sweep (Eq. 13) on or off. */
         void setSweep(bool on) { settings_.sweep = on; }
         bool getSweep() const { return settings_.sweep; }
+        /** \brief RouterSettings::lazyEdgeTests. */
+        void setLazyEdgeTests(bool on) { settings_.lazyEdgeTests = on; }
+        bool getLazyEdgeTests() const { return settings_.lazyEdgeTests; }
         /** \brief w_L >= 0. */
         void setLengthWeight(double w) { settings_.weights.length = w; }
         double getLengthWeight() const { return settings_.weights.length; }

@@ -118,6 +118,12 @@ namespace flexroute
         /** \brief Cost of stencil edge \e k placed at the node of real slot \e slot; +inf when it leaves
             the bounds or collides. Cached. */
         double edgeCost(std::uint32_t slot, int k);
+        /** \brief edgeCost without the world's tube test (the bounds are checked): +inf only when the
+            edge leaves the bounds or is already known to collide. Cached; for lazy searches. */
+        double untestedEdgeCost(std::uint32_t slot, int k);
+        /** \brief Whether stencil edge \e k at real slot \e slot is inside the bounds and collision
+            free (tested on first call, cached). */
+        bool edgeFree(std::uint32_t slot, int k);
         /** \brief w_L·length (+ w_N for a bend) of stencil edge \e k of direction \e direction: a
             lower bound of edgeCost that needs no geometry. */
         double edgeLowerBound(int direction, int k) const { return lowerBound_[direction][k]; }
@@ -158,7 +164,7 @@ namespace flexroute
         /** \brief The route of a roadmap path. \throws InvalidArgument if the steps do not chain. */
         Route buildRoute(const std::vector<RouteStep> &steps) const;
 
-        /** \brief Edge placements tested against the world so far. */
+        /** \brief Edge placements tested against the world (the tube test) so far. */
         std::uint64_t edgesChecked() const { return edgesChecked_; }
         /** \brief Bytes held by nodes and caches. */
         std::size_t memoryBytes() const;
@@ -185,7 +191,13 @@ namespace flexroute
         NodeTable table_;
         std::vector<std::uint64_t> slotNode_;
         std::vector<std::uint32_t> cacheBlock_;
-        std::vector<std::uint8_t> validity_;   // per block: 0 unknown, 1 free, 2 blocked
+        // Edge cache states: nothing known; inside the bounds and costed, tube test pending; tested.
+        static constexpr std::uint8_t kUnknown = 0, kCosted = 1, kFree = 2, kBlocked = 3;
+        std::size_t cacheIndex(std::uint32_t slot, int k);
+        void costEdge(std::uint32_t slot, int k, std::size_t at);
+        void testEdge(std::uint32_t slot, int k, std::size_t at);
+        double cachedCost(std::uint32_t slot, int k, std::size_t at) const;
+        std::vector<std::uint8_t> validity_;   // per block, one of the states above
         std::vector<double> clearance_;        // per block when w_φ > 0
         std::uint64_t edgesChecked_{0};
 

@@ -25,6 +25,8 @@ namespace flexroute
         /** \brief Nodes whose grid point has π_SG > threshold are excluded (V_μ with threshold
             (1 + μ)·π*); +inf disables the exclusion entirely (nodes with π_SG = inf are then kept). */
         double threshold{std::numeric_limits<double>::infinity()};
+        /** \brief Test edges lazily (unidirectional strategies only; see RoadmapSearch). */
+        bool lazyEdgeTests{true};
     };
 
     /** \brief Limits of one search. */
@@ -52,7 +54,8 @@ namespace flexroute
         Status status{Status::Exhausted};
         double cost{std::numeric_limits<double>::infinity()};
         std::vector<RouteStep> steps;
-        std::uint64_t extractions{0};    ///< N_E
+        std::uint64_t extractions{0};    ///< N_E: extractions that close a node
+        std::uint64_t collidingExtractions{0};  ///< extractions whose step collided (back into the heap)
         std::uint64_t heapSize{0};       ///< N_I (both heaps for bidirectional searches)
         std::uint64_t nodesTouched{0};
         std::uint64_t excludedFinite{0}; ///< neighbours skipped with finite π_SG above the threshold
@@ -73,8 +76,15 @@ namespace flexroute
         - bidirectional A* with π_G forward and π_S backward; stops when either top key >= the best
           meeting cost (exact for admissible heuristics, near-optimal with these).
 
-        Start connections are tested against the world lazily, when their node is first extracted
-        (unidirectional searches); bidirectional searches test all port connections up front.
+        Unidirectional searches test edges and start connections against the world lazily: a
+        neighbour is relaxed with the edge's cost (bounds and clearance included) and only the step a
+        node is extracted through is tested; if it collides, the node takes the best cost its closed
+        predecessors offer through a free step (tested in order of cost) and goes back into the heap,
+        and its incoming edges are tested on relaxation from then on. So every node is closed with the
+        same cost as if every edge had been tested on relaxation, with far fewer tests where most
+        steps are free.
+        Bidirectional searches test every edge when relaxing it (a meeting cost must rest on tested
+        steps) and all port connections up front.
         Closed nodes are never reopened. Ties are broken by slot number, so results are deterministic.
         Neighbours outside the grid, outside V_μ or closed are skipped before their edge is tested;
         an edge is also skipped untested when its geometric lower bound cannot improve the neighbour. */
@@ -95,6 +105,7 @@ namespace flexroute
             std::vector<std::uint32_t> parent;
             std::vector<std::int32_t> via;  // >= 0: stencil edge; <= -2: port connection -(i+2); kDirect
             std::vector<std::uint8_t> closed;
+            std::vector<std::uint8_t> testOnRelax;  // lazy searches: a step into it collided once
             IndexedHeap heap;
             bool forward{true};
             int heuristic{0};  // 0 none, 1 Euclidean, 2 sweep field
@@ -108,7 +119,8 @@ namespace flexroute
                    SearchOutcome &outcome);
         void expandForward(Side &side, Side *other, std::uint32_t u, SearchOutcome &outcome);
         void expandBackward(Side &side, Side *other, std::uint32_t u, SearchOutcome &outcome);
-        bool startConnectionHolds(Side &side, std::uint32_t u);
+        bool parentStepHolds(const Side &side, std::uint32_t u);
+        void repair(Side &side, std::uint32_t u);
         std::vector<RouteStep> forwardSteps(const Side &side, std::uint32_t to) const;
         std::vector<RouteStep> backwardSteps(const Side &side, std::uint32_t from) const;
         std::size_t memoryBytes(const Side &side) const;
@@ -117,6 +129,7 @@ namespace flexroute
         SearchSpec spec_;
         Eigen::Vector3d startPosition_;
         Eigen::Vector3d goalPosition_;
+        bool lazy_;
         double best_{std::numeric_limits<double>::infinity()};
         std::uint32_t meeting_{0};
     };

@@ -26,7 +26,10 @@ namespace flexroute
     /** \brief The statistics of the paper's Table 1 and the time of each phase. */
     struct RouterStats
     {
-        std::uint64_t heapExtractions{0};  ///< N_E, summed over all searches of the solve
+        std::uint64_t heapExtractions{0};  ///< N_E (extractions that close a node), all searches of the solve
+        /** \brief Extractions whose step turned out to collide (lazy edge tests, and port
+            connections): the node went back into the heap with its next best cost. Not in N_E. */
+        std::uint64_t collidingExtractions{0};
         std::uint64_t heapSize{0};         ///< N_I: heap size(s) at the termination of the last search
         std::uint64_t nodesTouched{0};     ///< nodes given a cost (all searches)
         std::uint64_t edgesChecked{0};     ///< roadmap edge placements tested against the world

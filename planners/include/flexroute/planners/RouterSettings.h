@@ -46,6 +46,10 @@ namespace flexroute
             budget was binding: search once more on V_μ' with (1 + μ')·π* = 1.1·(the route's cost) and
             keep the cheaper route. Off = the paper's Algorithm 1 exactly (first route found). */
         bool exclusionRefinement{true};
+        /** \brief Unidirectional searches test an edge against the world only when a node is
+            extracted through it (see RoadmapSearch): the same closing costs, a fraction of the tube
+            tests. Off = every edge is tested when it is relaxed, as in the paper. */
+        bool lazyEdgeTests{true};
 
         /** \brief The settings of a scenario: its routing block, the component's radius and rules.
             \throws InvalidArgument as ManufacturingRules. */
