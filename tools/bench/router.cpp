@@ -2,6 +2,8 @@
 // with and without the R³ sweep) and Fig. 6(b, c) (arc length and time against grid spacing and N_D),
 // plus the sealed box. Each iteration is one complete solve (preparation, sweep, search) on a world
 // built once. Counters: arc length [mm], N_E, N_I, N_E per roadmap node on the route, phase times.
+// Table1 and EngineBayRoute run each unidirectional search with lazy edge tests (as shipped) and
+// eager ones (lazy:0, every relaxed edge tested, as in the paper) side by side.
 //
 //   bench_router --benchmark_filter=Table1            # the table (Dijkstra without sweep takes ~1 min)
 //   bench_router --benchmark_filter=Resolution        # Fig. 6(b, c)
@@ -25,6 +27,7 @@
 #include <map>
 #include <memory>
 #include <string>
+#include <utility>
 
 #include "flexroute/planners/NominalRouter.h"
 #include "flexroute/planners/WorldEnvironment.h"
@@ -78,6 +81,7 @@ namespace
         state.counters["N_E_per_node"] =
             s.routeNodes > 0 ? static_cast<double>(s.heapExtractions) / static_cast<double>(s.routeNodes) : 0.0;
         state.counters["edges_checked"] = static_cast<double>(s.edgesChecked);
+        state.counters["colliding_extractions"] = static_cast<double>(s.collidingExtractions);
         state.counters["sweep_s"] = s.sweepTime;
         state.counters["search_s"] = s.searchTime;
         state.counters["prepare_s"] = s.prepareTime;
@@ -91,12 +95,14 @@ namespace
         RouterSettings settings = RouterSettings::fromScenario(p.scenario);
         settings.strategy = static_cast<SearchStrategy>(state.range(0));
         settings.sweep = state.range(1) != 0;
+        settings.lazyEdgeTests = state.range(2) != 0;
         settings.timeLimit = 900.0;
         RouterResult result;
         for (auto _ : state)
             result = solveOnce(p, settings);
         report(state, result);
-        state.SetLabel(std::string(toString(settings.strategy)) + (settings.sweep ? " +sweep" : " no-sweep"));
+        state.SetLabel(std::string(toString(settings.strategy)) + (settings.sweep ? " +sweep" : " no-sweep") +
+                       (settings.lazyEdgeTests ? "" : " eager"));
     }
 
     void Resolution(benchmark::State &state)
@@ -189,6 +195,7 @@ namespace
         const Prepared &p = engineBay();
         RouterSettings settings = RouterSettings::fromScenario(p.scenario);
         settings.weights = priority(static_cast<int>(state.range(0)));
+        settings.lazyEdgeTests = state.range(2) != 0;
         settings.timeLimit = 120.0;
         RoutingEnvironment environment = makeWorldEnvironment(p.world, p.scenario.component);
         const bool fieldOnly = state.range(1) == 0;
@@ -223,7 +230,7 @@ namespace
         state.counters["sweep_optimum"] = result.stats.sweepOptimum;
         state.counters["cost"] = result.cost;
         state.SetLabel(std::string(state.range(0) == 0 ? "length" : state.range(0) == 1 ? "clearance" : "segments") +
-                       (fieldOnly ? " field" : " exact"));
+                       (fieldOnly ? " field" : " exact") + (settings.lazyEdgeTests ? " lazy" : " eager"));
     }
 
     void registerAll()
@@ -232,11 +239,12 @@ namespace
             ->Unit(benchmark::kMillisecond)
             ->UseRealTime()
             ->Iterations(3);
+        // As shipped (exact distances, lazy edge tests), then each of the two changed back alone.
         for (int which : {0, 1, 2})
-            for (int exact : {0, 1})
+            for (const auto &[exact, lazy] : {std::pair{1, 1}, std::pair{1, 0}, std::pair{0, 1}})
                 benchmark::RegisterBenchmark("EngineBayRoute", EngineBayRoute)
-                    ->Args({which, exact})
-                    ->ArgNames({"priority", "exact"})
+                    ->Args({which, exact, lazy})
+                    ->ArgNames({"priority", "exact", "lazy"})
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime()
                     ->Iterations(which == 1 ? 1 : 3);
@@ -247,14 +255,22 @@ namespace
             {SearchStrategy::BiAStar, true}};
         for (const auto &[strategy, sweep] : table)
         {
-            auto *b = benchmark::RegisterBenchmark("Table1", Table1)
-                          ->Args({static_cast<long>(strategy), sweep ? 1 : 0})
-                          ->Unit(benchmark::kMillisecond)
-                          ->UseRealTime();
-            // The slow baselines run once; the rest often enough for a stable mean.
-            const bool slow = !sweep && (strategy == SearchStrategy::Dijkstra || strategy == SearchStrategy::BiDijkstra ||
-                                         strategy == SearchStrategy::AStarEuclid);
-            b->Iterations(slow ? 1 : 10);
+            const bool bidirectional = strategy == SearchStrategy::BiDijkstra || strategy == SearchStrategy::BiAStar;
+            for (int lazy : {1, 0})
+            {
+                if (bidirectional && lazy == 0)
+                    continue;  // bidirectional searches always test edges when relaxing them
+                auto *b = benchmark::RegisterBenchmark("Table1", Table1)
+                              ->Args({static_cast<long>(strategy), sweep ? 1 : 0, lazy})
+                              ->ArgNames({"strategy", "sweep", "lazy"})
+                              ->Unit(benchmark::kMillisecond)
+                              ->UseRealTime();
+                // The slow baselines run once; the rest often enough for a stable mean.
+                const bool slow = !sweep && (strategy == SearchStrategy::Dijkstra ||
+                                             strategy == SearchStrategy::BiDijkstra ||
+                                             strategy == SearchStrategy::AStarEuclid);
+                b->Iterations(slow ? 1 : 10);
+            }
         }
         for (int nd : {1, 2, 3})
             for (int spacingTenths : {200, 150, 100, 75, 50})
