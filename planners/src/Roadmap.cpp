@@ -47,6 +47,41 @@ namespace flexroute
         for (int d = 0; d < directions_.size(); ++d)
             for (const StencilEdge &edge : stencil_.edges(d))
                 lowerBound_[d].push_back(settings_.weights.length * edge.length + bendWeight(edge.segment));
+        if (settings_.weights.clearance > 0.0)
+            buildQuadrature();
+    }
+
+    void Roadmap::buildQuadrature()
+    {
+        // The same composite Simpson rule as clearanceIntegral, on each stencil edge at the origin.
+        for (int d = 0; d < directions_.size(); ++d)
+            for (const StencilEdge &edge : stencil_.edges(d))
+            {
+                quadrature_.begin.push_back(quadrature_.points.size());
+                const double length = edge.segment.length();
+                const int intervals = 2 * std::max(1, static_cast<int>(std::ceil(length / (2.0 * clearanceStep_))));
+                const double step = length / intervals;
+                for (int i = 0; i <= intervals; ++i)
+                {
+                    const double factor = i == 0 || i == intervals ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
+                    quadrature_.points.push_back(edge.segment.evaluate(i == intervals ? length : i * step).position);
+                    quadrature_.weights.push_back(factor * step / 3.0);
+                }
+            }
+        quadrature_.begin.push_back(quadrature_.points.size());
+    }
+
+    double Roadmap::placedClearanceIntegral(std::uint32_t slot, int k) const
+    {
+        const std::uint64_t node = nodeOfSlot(slot);
+        const std::size_t edge = static_cast<std::size_t>(directionOf(node)) *
+                                     static_cast<std::size_t>(stencil_.edgesPerDirection()) +
+                                 static_cast<std::size_t>(k);
+        const Eigen::Vector3d origin = grid_.position(grid_.coordinates(pointOf(node)));
+        double sum = 0.0;
+        for (std::size_t i = quadrature_.begin[edge]; i < quadrature_.begin[edge + 1]; ++i)
+            sum += quadrature_.weights[i] * environment_.clearanceCost(origin + quadrature_.points[i]);
+        return sum;
     }
 
     std::uint32_t Roadmap::slot(std::uint64_t node)
@@ -91,7 +126,7 @@ namespace flexroute
         }
         validity_[at] = kCosted;
         if (settings_.weights.clearance > 0.0)
-            clearance_[at] = clearanceIntegral(segment);
+            clearance_[at] = placedClearanceIntegral(slot, k);
     }
 
     void Roadmap::testEdge(std::uint32_t slot, int k, std::size_t at)
@@ -108,7 +143,7 @@ namespace flexroute
         ++edgesChecked_;
         const bool free = environment_.isSegmentFree(segment);
         if (free && state == kUnknown && settings_.weights.clearance > 0.0)
-            clearance_[at] = clearanceIntegral(segment);
+            clearance_[at] = placedClearanceIntegral(slot, k);
         validity_[at] = free ? kFree : kBlocked;
     }
 
@@ -371,6 +406,8 @@ namespace flexroute
     std::size_t Roadmap::memoryBytes() const
     {
         return table_.memoryBytes() + slotNode_.capacity() * sizeof(std::uint64_t) +
-               cacheBlock_.capacity() * sizeof(std::uint32_t) + validity_.capacity() + clearance_.capacity() * sizeof(double);
+               cacheBlock_.capacity() * sizeof(std::uint32_t) + validity_.capacity() + clearance_.capacity() * sizeof(double) +
+               quadrature_.points.capacity() * sizeof(Eigen::Vector3d) + quadrature_.weights.capacity() * sizeof(double) +
+               quadrature_.begin.capacity() * sizeof(std::size_t);
     }
 }  // namespace flexroute

@@ -187,6 +187,17 @@ namespace flexroute
         double area_;
         double clearanceStep_;
         std::vector<std::vector<double>> lowerBound_;
+        /** The clearance quadrature of every stencil edge (w_φ > 0 only): Simpson's points relative
+            to the edge's start node and their weights, computed once instead of per placement. */
+        struct Quadrature
+        {
+            std::vector<Eigen::Vector3d> points;
+            std::vector<double> weights;
+            std::vector<std::size_t> begin;  // edge d·K + k owns points [begin[e], begin[e + 1])
+        };
+        Quadrature quadrature_;
+        void buildQuadrature();
+        double placedClearanceIntegral(std::uint32_t slot, int k) const;
 
         NodeTable table_;
         std::vector<std::uint64_t> slotNode_;
