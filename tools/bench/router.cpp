@@ -17,7 +17,7 @@
 // bound first, then exact end-point distances) and as before ("field": the field bound alone), side by
 // side; the rest of the sweep is the same in both. Its counters are Fig. 7(a)'s table: length_mm,
 // min_clearance_mm, bends, route_s (the router's total wall time) and cpu_s (process CPU time of one
-// solve, all threads). The clearance priority's search takes about a minute, so it runs once.
+// solve, all threads). The clearance priority takes about 9 s (25 s eager), so it runs once.
 #include <benchmark/benchmark.h>
 
 #include <cmath>
