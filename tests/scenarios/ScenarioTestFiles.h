@@ -53,6 +53,25 @@ namespace flexroute::scenariotest
         }
         return "";
     }
+
+    /** Mesh files a test writes into <build>/test-output/<folder>/ and reads as the mesh at \e keyPath. */
+    struct MeshTestFiles
+    {
+        std::string folder;
+        std::string keyPath;
+
+        /** Writes \e bytes as file \e name and reads it. */
+        TriangleMesh read(const std::string &name, const std::string &bytes) const
+        {
+            return MeshLoader::readFile(writeTestFile(folder, name, bytes), keyPath);
+        }
+
+        /** Writes \e bytes as file \e name: the message reading it raises ("" if none). */
+        std::string error(const std::string &name, const std::string &bytes) const
+        {
+            return meshErrorOf(writeTestFile(folder, name, bytes), keyPath);
+        }
+    };
 }  // namespace flexroute::scenariotest
 
 #endif

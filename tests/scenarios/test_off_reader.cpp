@@ -1,49 +1,31 @@
 // The direct OFF reader behind MeshLoader: hand-written files with known triangles, assimp's own OFF
 // test models, and malformed files that must fail with a message naming the line and the problem.
 
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
 
 #include "flexroute/scenarios/MeshLoader.h"
-#include "flexroute/scenarios/ScenarioError.h"
 
 #include "ScenarioTestFiles.h"
 
 using flexroute::MeshLoader;
-using flexroute::ScenarioError;
 using flexroute::TriangleMesh;
 
 namespace
 {
     using flexroute::scenariotest::kAssimpModels;
 
-    std::string writeOff(const std::string &name, const std::string &text)
-    {
-        return flexroute::scenariotest::writeTestFile("off", name, text);
-    }
-
-    TriangleMesh readText(const std::string &name, const std::string &text)
-    {
-        return MeshLoader::readFile(writeOff(name, text), "obstacles[2].mesh");
-    }
-
-    /** The message of the ScenarioError that reading \e text raises ("" if none). */
-    std::string offErrorOf(const std::string &name, const std::string &text)
-    {
-        return flexroute::scenariotest::meshErrorOf(writeOff(name, text), "obstacles[2].mesh");
-    }
+    const flexroute::scenariotest::MeshTestFiles kOff{"off", "obstacles[2].mesh"};
 
     const std::string kTetrahedron = "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n";
 }  // namespace
 
 TEST(OffReader, TetrahedronWithHeaderCommentsAndCountsOnTheHeaderLine)
 {
-    const TriangleMesh a = readText("tet-a.off", "OFF\n# a comment\n4 4 6\n" + kTetrahedron);
-    const TriangleMesh b = readText("tet-b.off", "OFF 4 4 6  # counts on the header line\n\n" + kTetrahedron);
-    const TriangleMesh c = readText("tet-c.off", "4 4 6\n" + kTetrahedron);  // the keyword is optional
+    const TriangleMesh a = kOff.read("tet-a.off", "OFF\n# a comment\n4 4 6\n" + kTetrahedron);
+    const TriangleMesh b = kOff.read("tet-b.off", "OFF 4 4 6  # counts on the header line\n\n" + kTetrahedron);
+    const TriangleMesh c = kOff.read("tet-c.off", "4 4 6\n" + kTetrahedron);  // the keyword is optional
     for (const TriangleMesh *mesh : {&a, &b, &c})
     {
         ASSERT_EQ(mesh->vertices.size(), 4u);
@@ -57,7 +39,7 @@ TEST(OffReader, QuadsAreFannedAndExtraVertexAndFaceFieldsIgnored)
 {
     // COFF: each vertex carries an RGBA colour; the face carries an RGB colour.
     const TriangleMesh mesh =
-        readText("quad.off", "COFF\n4 1 0\n0 0 0 1 0 0 1\n2 0 0 1 0 0 1\n2 3 0 1 0 0 1\n0 3 0 1 0 0 1\n4 0 1 2 3 255 0 0\n");
+        kOff.read("quad.off", "COFF\n4 1 0\n0 0 0 1 0 0 1\n2 0 0 1 0 0 1\n2 3 0 1 0 0 1\n0 3 0 1 0 0 1\n4 0 1 2 3 255 0 0\n");
     ASSERT_EQ(mesh.triangleCount(), 2u);
     EXPECT_EQ(mesh.triangles[0], (std::array<std::uint32_t, 3>{0, 1, 2}));
     EXPECT_EQ(mesh.triangles[1], (std::array<std::uint32_t, 3>{0, 2, 3}));
@@ -75,16 +57,8 @@ TEST(OffReader, AssimpCubeModelIsTwelveTrianglesOfTheUnitCube)
 
 TEST(OffReader, AssimpInvalidModelsFailWithTheirProblem)
 {
-    const auto messageOf = [](const std::string &path) -> std::string {
-        try
-        {
-            MeshLoader::readFile(path, "obstacles[0].mesh");
-        }
-        catch (const ScenarioError &error)
-        {
-            return error.what();
-        }
-        return "";
+    const auto messageOf = [](const std::string &path) {
+        return flexroute::scenariotest::meshErrorOf(path, "obstacles[0].mesh");
     };
     EXPECT_NE(messageOf(kAssimpModels + "/OFF/invalid.off").find("the counts promise 3 vertices and 4 faces but only 6 lines follow"), std::string::npos);
     EXPECT_NE(messageOf(kAssimpModels + "/invalid/OutOfMemory.off").find("too large"), std::string::npos);
@@ -114,7 +88,7 @@ TEST(OffReader, MalformedFilesNameTheLineAndTheProblem)
     };
     for (const Case &c : cases)
     {
-        const std::string message = offErrorOf(c.name, c.text);
+        const std::string message = kOff.error(c.name, c.text);
         EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << ": " << message;
         EXPECT_NE(message.find(c.name), std::string::npos) << "the message names the file: " << message;
     }
@@ -122,6 +96,6 @@ TEST(OffReader, MalformedFilesNameTheLineAndTheProblem)
 
 TEST(OffReader, OffContentIsRecognisedWhateverTheExtension)
 {
-    const TriangleMesh mesh = readText("tet-off.mesh", "OFF\n4 4 6\n" + kTetrahedron);
+    const TriangleMesh mesh = kOff.read("tet-off.mesh", "OFF\n4 4 6\n" + kTetrahedron);
     EXPECT_EQ(mesh.triangleCount(), 4u);
 }

@@ -4,8 +4,6 @@
 // cannot hold.
 
 #include <cstring>
-#include <filesystem>
-#include <fstream>
 #include <string>
 
 #include <assimp/Importer.hpp>
@@ -14,32 +12,17 @@
 #include <gtest/gtest.h>
 
 #include "flexroute/scenarios/MeshLoader.h"
-#include "flexroute/scenarios/ScenarioError.h"
 
 #include "ScenarioTestFiles.h"
 
 using flexroute::MeshLoader;
-using flexroute::ScenarioError;
 using flexroute::TriangleMesh;
 
 namespace
 {
     const std::string kPlyModels = flexroute::scenariotest::kAssimpModels + "/PLY";
 
-    std::string writePly(const std::string &name, const std::string &bytes)
-    {
-        return flexroute::scenariotest::writeTestFile("ply", name, bytes);
-    }
-
-    TriangleMesh readBytes(const std::string &name, const std::string &bytes)
-    {
-        return MeshLoader::readFile(writePly(name, bytes), "obstacles[1].mesh");
-    }
-
-    std::string plyErrorOf(const std::string &name, const std::string &bytes)
-    {
-        return flexroute::scenariotest::meshErrorOf(writePly(name, bytes), "obstacles[1].mesh");
-    }
+    const flexroute::scenariotest::MeshTestFiles kPly{"ply", "obstacles[1].mesh"};
 
     /** Triangle count and box of \e path as assimp reads it (triangulated, degenerate faces kept). */
     std::pair<std::size_t, Eigen::AlignedBox3d> assimpReference(const std::string &path)
@@ -124,29 +107,22 @@ TEST(PlyReader, AssimpModelsMatchAssimpItself)
 TEST(PlyReader, AssimpsMalformedIssue623ModelIsRejected)
 {
     // Its vertex element declares a vertex_indices list that the vertex lines do not carry.
-    try
-    {
-        MeshLoader::readFile(kPlyModels + "/issue623.ply", "obstacles[0].mesh");
-        ADD_FAILURE() << "issue623.ply was accepted";
-    }
-    catch (const ScenarioError &error)
-    {
-        EXPECT_NE(std::string(error.what()).find("vertex 0 vertex_indices length"), std::string::npos) << error.what();
-    }
+    const std::string message = flexroute::scenariotest::meshErrorOf(kPlyModels + "/issue623.ply", "obstacles[0].mesh");
+    EXPECT_NE(message.find("vertex 0 vertex_indices length"), std::string::npos) << "issue623.ply: " << message;
 }
 
 TEST(PlyReader, AsciiAndBothBinaryEncodingsGiveTheSameTetrahedron)
 {
-    expectTetrahedron(readBytes("tet-ascii.ply", std::string("ply\nformat ascii 1.0\ncomment hand-written\n") +
+    expectTetrahedron(kPly.read("tet-ascii.ply", std::string("ply\nformat ascii 1.0\ncomment hand-written\n") +
                                                      kTetrahedronHeader +
                                                      "0 0 0\n1 0 0\n0 1 0\n0 0 1\n3 0 2 1\n3 0 1 3\n3 0 3 2\n3 1 2 3\n"));
-    expectTetrahedron(readBytes("tet-le.ply", binaryTetrahedron(false)));
-    expectTetrahedron(readBytes("tet-be.ply", binaryTetrahedron(true)));
+    expectTetrahedron(kPly.read("tet-le.ply", binaryTetrahedron(false)));
+    expectTetrahedron(kPly.read("tet-be.ply", binaryTetrahedron(true)));
 }
 
 TEST(PlyReader, ExtraPropertiesAndElementsAreSkippedAndPolygonsFanned)
 {
-    const TriangleMesh mesh = readBytes(
+    const TriangleMesh mesh = kPly.read(
         "quad.ply",
         "PLY\nformat ascii 1.0\nelement vertex 4\nproperty double nx\nproperty float x\nproperty float y\n"
         "property list uchar float weights\nproperty float z\nelement edge 1\nproperty int a\nproperty int b\n"
@@ -196,7 +172,7 @@ TEST(PlyReader, MalformedFilesNameTheProblem)
     };
     for (const Case &c : cases)
     {
-        const std::string message = plyErrorOf(c.name, c.bytes);
+        const std::string message = kPly.error(c.name, c.bytes);
         EXPECT_NE(message.find(c.expected), std::string::npos) << c.name << ": " << message;
         EXPECT_NE(message.find(c.name), std::string::npos) << "the message names the file: " << message;
     }
