@@ -59,7 +59,7 @@ namespace flexroute
             {
                 quadrature_.begin.push_back(quadrature_.points.size());
                 const double length = edge.segment.length();
-                const int intervals = 2 * std::max(1, static_cast<int>(std::ceil(length / (2.0 * clearanceStep_))));
+                const int intervals = simpsonIntervals(length);
                 const double step = length / intervals;
                 for (int i = 0; i <= intervals; ++i)
                 {
@@ -184,13 +184,18 @@ namespace flexroute
         const double length = segment.length();
         if (length <= 0.0)
             return 0.0;
-        const int intervals = 2 * std::max(1, static_cast<int>(std::ceil(length / (2.0 * clearanceStep_))));
+        const int intervals = simpsonIntervals(length);
         const double step = length / intervals;
         double sum = environment_.clearanceCost(segment.evaluate(0.0).position) +
                      environment_.clearanceCost(segment.evaluate(length).position);
         for (int i = 1; i < intervals; ++i)
             sum += (i % 2 == 1 ? 4.0 : 2.0) * environment_.clearanceCost(segment.evaluate(i * step).position);
         return sum * step / 3.0;
+    }
+
+    int Roadmap::simpsonIntervals(double length) const
+    {
+        return 2 * std::max(1, static_cast<int>(std::ceil(length / (2.0 * clearanceStep_))));
     }
 
     double Roadmap::segmentCost(const ConstructionSegment &segment) const

@@ -197,6 +197,8 @@ namespace flexroute
         };
         Quadrature quadrature_;
         void buildQuadrature();
+        /** Even number of Simpson intervals of at most clearanceStep_ on a centre-line of \e length. */
+        int simpsonIntervals(double length) const;
         double placedClearanceIntegral(std::uint32_t slot, int k) const;
 
         NodeTable table_;
