@@ -22,12 +22,11 @@ include(FlexrouteDependencies)
 include(FlexrouteTarget)
 include(FlexrouteSanitizers)
 
-add_subdirectory(statespace)
-add_subdirectory(scenarios)
-foreach(folder planners rod loop)
-  if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${folder}/CMakeLists.txt)
-    add_subdirectory(${folder})
-  endif()
+# The rooms, lower before higher: each one target flexroute::<room> with its headers under
+# <room>/include/flexroute/<room>/ (docs/architecture.md draws who may link whom).
+foreach(room common geometry statespace scenarios planners rod optimizers refinement loop result outputs scenes
+        benchmark)
+  add_subdirectory(${room})
 endforeach()
 add_subdirectory(tools)
 

@@ -1,8 +1,7 @@
 # flexroute::rod — discrete Cosserat rod statics (paper §4.1): the component held at its ports in
-# equilibrium under gravity and contact. Knows routes and materials, not the world (contact goes
+# equilibrium under gravity and contact, solved by Newton. Knows routes, not the world (contact goes
 # through the ContactField interface).
 file(GLOB FLEXROUTE_ROD_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 flexroute_library(rod
   SOURCES ${FLEXROUTE_ROD_SOURCES}
-  PUBLIC_DEPS flexroute::scenarios flexroute::statespace Eigen3::Eigen
-  PRIVATE_DEPS PkgConfig::IPOPT)
+  PUBLIC_DEPS flexroute::geometry Eigen3::Eigen)

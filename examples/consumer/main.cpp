@@ -12,7 +12,7 @@
 #include <flexroute/scenarios/RouteCollisionTest.h>
 #include <flexroute/scenarios/ScenarioReader.h>
 #include <flexroute/scenarios/World.h>
-#include <flexroute/scenarios/WorldValidityChecker.h>
+#include <flexroute/planners/WorldValidityChecker.h>
 #include <flexroute/statespace/RouteMotionValidator.h>
 #include <flexroute/statespace/RouteStateSpace.h>
 

@@ -12,11 +12,12 @@
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/rod/CenterLine.h"
 #include "flexroute/rod/CosseratRod.h"
-#include "flexroute/rod/IpoptMinimizer.h"
-#include "flexroute/rod/LocalRefiner.h"
-#include "flexroute/rod/NelderMead.h"
+#include "flexroute/optimizers/IpoptMinimizer.h"
+#include "flexroute/refinement/ComponentRod.h"
+#include "flexroute/refinement/LocalRefiner.h"
+#include "flexroute/optimizers/NelderMead.h"
 #include "flexroute/rod/RodProperties.h"
-#include "flexroute/rod/WorldContactField.h"
+#include "flexroute/refinement/WorldContactField.h"
 
 namespace flexroute
 {
@@ -157,7 +158,7 @@ namespace flexroute
             const RefinementSettings &settings = *scenario.refinement;
             const Component &component = scenario.component;
             const CenterLine line = CenterLine::fromRoute(route, settings.elements);
-            CosseratRod rod(line, RodProperties::fromComponent(component), component.preformed);
+            CosseratRod rod(line, rodPropertiesOf(component), component.preformed);
             rod.setGravity(settings.gravity);
             const WorldContactField field(worldRef);
             rod.setContactField(&field);

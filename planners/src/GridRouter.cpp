@@ -10,7 +10,7 @@
 #include <ompl/base/goals/GoalState.h>
 #include <ompl/geometric/PathGeometric.h>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 #include "flexroute/statespace/RouteStateSpace.h"
 
 namespace flexroute

@@ -6,8 +6,8 @@
 #include <sstream>
 
 #include "flexroute/planners/RoadmapSearch.h"
-#include "flexroute/statespace/Constants.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Constants.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

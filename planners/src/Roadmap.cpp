@@ -5,8 +5,8 @@
 #include <limits>
 #include <set>
 
-#include "flexroute/statespace/Constants.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Constants.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

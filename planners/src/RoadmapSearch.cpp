@@ -4,8 +4,8 @@
 #include <cmath>
 #include <vector>
 
-#include "flexroute/statespace/Constants.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Constants.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

@@ -3,7 +3,7 @@
 #include <cmath>
 
 #include "flexroute/planners/RouterResult.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

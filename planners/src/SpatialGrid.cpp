@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

@@ -6,7 +6,7 @@
 #include <Eigen/Geometry>
 #include <limits>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

@@ -1,6 +1,6 @@
 #include "flexroute/planners/WorldEnvironment.h"
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

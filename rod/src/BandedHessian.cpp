@@ -4,7 +4,7 @@
 #include <cassert>
 #include <string>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

@@ -2,8 +2,8 @@
 
 #include <limits>
 
-#include "flexroute/statespace/Errors.h"
-#include "flexroute/statespace/Pose.h"
+#include "flexroute/common/Errors.h"
+#include "flexroute/geometry/Pose.h"
 
 namespace flexroute
 {

@@ -3,9 +3,9 @@
 #include <cmath>
 #include <string>
 
-#include "flexroute/statespace/Errors.h"
-#include "flexroute/statespace/Pose.h"
-#include "flexroute/statespace/Route.h"
+#include "flexroute/common/Errors.h"
+#include "flexroute/geometry/Pose.h"
+#include "flexroute/geometry/Route.h"
 
 namespace flexroute
 {

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "RotationMath.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

@@ -6,7 +6,7 @@
 #include <limits>
 #include <string>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

@@ -1,6 +1,6 @@
 #include "flexroute/rod/HalfSpaceContact.h"
 
-#include "flexroute/statespace/Pose.h"
+#include "flexroute/geometry/Pose.h"
 
 namespace flexroute
 {

@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {
@@ -15,22 +15,6 @@ namespace flexroute
                 throw InvalidArgument(std::string(name) + " " + formatNumber(value) + " must be finite and > 0");
         }
     }  // namespace
-
-    RodProperties RodProperties::fromComponent(const Component &component)
-    {
-        if (!component.material)
-            throw InvalidArgument("component.material is required for the rod model");
-        const Material &material = *component.material;
-        RodProperties properties;
-        properties.bendingStiffness = material.bendingStiffness;
-        properties.torsionalStiffness = material.torsionalStiffness;
-        properties.axialStiffness = material.axialStiffness;
-        properties.shearStiffness = material.shearStiffness;
-        properties.massPerLength = material.massPerLength;
-        properties.radius = component.radius * 1.0e-3;  // mm -> m
-        properties.validate();
-        return properties;
-    }
 
     void RodProperties::validate() const
     {

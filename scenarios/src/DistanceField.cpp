@@ -4,7 +4,7 @@
 #include <cmath>
 #include <limits>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 #include "Parallel.h"
 

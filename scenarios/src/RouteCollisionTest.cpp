@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

@@ -22,8 +22,8 @@
 #include <yaml-cpp/yaml.h>
 
 #include "flexroute/scenarios/ScenarioError.h"
-#include "flexroute/statespace/Constants.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Constants.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

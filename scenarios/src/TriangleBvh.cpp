@@ -7,7 +7,7 @@
 #include <map>
 #include <thread>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 #include "Parallel.h"
 

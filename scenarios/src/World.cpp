@@ -14,7 +14,7 @@
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/SphereObstacle.h"
 #include "flexroute/scenarios/TorusObstacle.h"
-#include "flexroute/statespace/Constants.h"
+#include "flexroute/common/Constants.h"
 
 #include "MeshCollisionModels.h"
 #include "Parallel.h"

@@ -6,7 +6,7 @@
 
 #include <ompl/base/ProjectionEvaluator.h>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

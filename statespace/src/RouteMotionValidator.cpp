@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

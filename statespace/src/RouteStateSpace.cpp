@@ -7,8 +7,8 @@
 #include <cstring>
 #include <limits>
 
-#include "flexroute/statespace/Errors.h"
-#include "flexroute/statespace/Tolerance.h"
+#include "flexroute/common/Errors.h"
+#include "flexroute/geometry/Tolerance.h"
 
 namespace flexroute
 {

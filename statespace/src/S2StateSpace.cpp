@@ -10,8 +10,8 @@
 #include <Eigen/Geometry>
 #include <ompl/base/ProjectionEvaluator.h>
 
-#include "flexroute/statespace/Constants.h"
-#include "flexroute/statespace/Pose.h"
+#include "flexroute/common/Constants.h"
+#include "flexroute/geometry/Pose.h"
 
 namespace flexroute
 {

@@ -47,3 +47,8 @@ if(FLEXROUTE_SANITIZE)
   get_property(cli_tests DIRECTORY PROPERTY TESTS)
   set_tests_properties(${cli_tests} PROPERTIES ENVIRONMENT FLEXROUTE_SANITIZED=1 COST 100)
 endif()
+
+# `flexroute make-scene` command-line parsing: valid, --help, and bad arguments (exit 2, nothing written).
+add_test(NAME cli.make_scene_arguments
+  COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/make_scene_arguments.py $<TARGET_FILE:flexroute>
+          ${CMAKE_CURRENT_BINARY_DIR}/make-scene-arguments)

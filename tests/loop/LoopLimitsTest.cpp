@@ -12,7 +12,7 @@
 
 #include "flexroute/loop/FeedbackLoop.h"
 #include "flexroute/scenarios/ScenarioReader.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

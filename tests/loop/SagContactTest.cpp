@@ -9,11 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include "RefinedJson.h"
-#include "flexroute/loop/ClearanceProfiles.h"
+#include "flexroute/result/RefinedJson.h"
+#include "flexroute/outputs/ClearanceProfiles.h"
 #include "flexroute/loop/FeedbackLoop.h"
 #include "flexroute/scenarios/ScenarioReader.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {
@@ -190,7 +190,7 @@ namespace flexroute
     TEST(SagContactLoop, RefinedJsonCarriesTheRouteJsonKeys)
     {
         const RoutingLoopResult &result = defaultResult();
-        const nlohmann::json j = cli::refinedJson(result);
+        const nlohmann::json j = refinedJson(result);
         EXPECT_EQ(j.at("design").at("length_scale").get<double>(), result.after.lengthScale);
         EXPECT_EQ(j.at("design").at("twist_start").get<double>(), result.after.twistStart);
         EXPECT_EQ(j.at("design").at("twist_goal").get<double>(), result.after.twistGoal);
@@ -221,7 +221,7 @@ namespace flexroute
         ASSERT_TRUE(result.router.solved());
         EXPECT_NEAR(result.router.route.length(), 600.0, 1e-6);
         EXPECT_EQ(clearanceProfilesCsv(result), "node,s_nominal,q0,s_q,q,s_refined,q_star\n");
-        EXPECT_THROW(cli::refinedJson(result), InvalidArgument);
+        EXPECT_THROW(refinedJson(result), InvalidArgument);
 
         scenario.refinement.reset();
         const RoutingLoopResult noBlock = runRoutingLoop(scenario, sagWorld());

@@ -6,7 +6,7 @@
 #include "flexroute/planners/DirectionGrid.h"
 #include "flexroute/planners/IndexedHeap.h"
 #include "flexroute/planners/SpatialGrid.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 using namespace flexroute;
 

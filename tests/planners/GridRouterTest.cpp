@@ -9,8 +9,8 @@
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
-#include "flexroute/scenarios/WorldValidityChecker.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/planners/WorldValidityChecker.h"
+#include "flexroute/common/Errors.h"
 #include "flexroute/statespace/RouteStateSpace.h"
 
 using namespace flexroute;

@@ -14,8 +14,8 @@
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
-#include "flexroute/statespace/Constants.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Constants.h"
+#include "flexroute/common/Errors.h"
 
 using namespace flexroute;
 using flexroute::test::Scene;

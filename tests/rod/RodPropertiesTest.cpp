@@ -1,58 +1,45 @@
-// Units and defaults: scenario material (SI) and lengths (mm) into the rod's SI internals and back.
+// Units and defaults: the rod's SI properties, its defaults and caps, and millimetre results.
 
 #include <gtest/gtest.h>
 
 #include "RodTestSupport.h"
 #include "flexroute/rod/CosseratRod.h"
 #include "flexroute/rod/EquilibriumSolver.h"
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 using namespace flexroute;
 
 namespace
 {
-    Component hoseComponent()
+    /** The EPDM coolant hose of the paper's Fig. 7 in SI units: r 17.2 mm, EI 0.48 N m², 0.49 kg/m. */
+    RodProperties hoseProperties()
     {
-        Component component;
-        component.radius = 17.2;  // mm
-        Material material;
-        material.bendingStiffness = 0.48;
-        material.torsionalStiffness = 0.0;  // absent: EI / 1.3
-        material.massPerLength = 0.49;
-        component.material = material;
-        return component;
+        RodProperties properties;
+        properties.radius = 0.0172;  // m
+        properties.bendingStiffness = 0.48;
+        properties.torsionalStiffness = 0.0;  // absent: EI / 1.3
+        properties.massPerLength = 0.49;
+        return properties;
     }
 }  // namespace
 
-TEST(RodProperties, ComponentMaterialAndRadiusConvertToSI)
-{
-    const RodProperties properties = RodProperties::fromComponent(hoseComponent());
-    EXPECT_DOUBLE_EQ(properties.radius, 0.0172);
-    EXPECT_DOUBLE_EQ(properties.bendingStiffness, 0.48);
-    EXPECT_DOUBLE_EQ(properties.effectiveTorsionalStiffness(), 0.48 / 1.3);
-    EXPECT_FALSE(properties.axialStiffness.has_value());
-}
-
 TEST(RodProperties, BadInputIsRejectedWithTheOffendingValue)
 {
-    Component component = hoseComponent();
-    component.material.reset();
-    EXPECT_THROW(RodProperties::fromComponent(component), InvalidArgument);
-    component = hoseComponent();
-    component.material->bendingStiffness = -1.0;
+    RodProperties properties = hoseProperties();
+    properties.bendingStiffness = -1.0;
     try
     {
-        RodProperties::fromComponent(component);
+        properties.validate();
         FAIL() << "negative EI accepted";
     }
     catch (const InvalidArgument &error)
     {
         EXPECT_NE(std::string(error.what()).find("-1"), std::string::npos) << error.what();
     }
-    component = hoseComponent();
-    component.material->massPerLength = std::nan("");
-    EXPECT_THROW(RodProperties::fromComponent(component), InvalidArgument);
-    CosseratRod rod(test::straightLine(500.0, 10), RodProperties::fromComponent(hoseComponent()), true);
+    properties = hoseProperties();
+    properties.massPerLength = std::nan("");
+    EXPECT_THROW(properties.validate(), InvalidArgument);
+    CosseratRod rod(test::straightLine(500.0, 10), hoseProperties(), true);
     EXPECT_THROW(rod.setLengthScale(0.0), InvalidArgument);
     EXPECT_THROW(rod.setTwist(CosseratRod::End::Start, std::nan("")), InvalidArgument);
     RodState state = rod.state();
@@ -64,7 +51,7 @@ TEST(RodProperties, BadInputIsRejectedWithTheOffendingValue)
 
 TEST(RodProperties, DefaultsAndCapsFollowTheDocumentedRule)
 {
-    RodProperties properties = RodProperties::fromComponent(hoseComponent());
+    RodProperties properties = hoseProperties();
     CosseratRod rod(test::straightLine(500.0, 50), properties, true);
     const double h = 0.01;  // m
     EXPECT_NEAR(rod.axialStiffness(), 1e3 * 0.48 / (h * h), 1e-6 * rod.axialStiffness());
@@ -82,7 +69,7 @@ TEST(RodProperties, DefaultsAndCapsFollowTheDocumentedRule)
 TEST(RodProperties, MillimetreResultsOfACantileverMatchTheSIFormula)
 {
     // 400 mm cantilever of the hose: tip deflection q L⁴ / (8 EI) with L in m, reported in mm.
-    RodProperties properties = RodProperties::fromComponent(hoseComponent());
+    RodProperties properties = hoseProperties();
     properties.massPerLength = 0.002;  // light enough for the linear formula (α = qL³/EI ≈ 2.6e-3)
     CosseratRod rod(test::straightLine(400.0, 100), properties, false);
     rod.setClamped(CosseratRod::End::Goal, false);

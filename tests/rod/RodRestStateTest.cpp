@@ -6,8 +6,8 @@
 #include "RodTestSupport.h"
 #include "flexroute/rod/CosseratRod.h"
 #include "flexroute/rod/EquilibriumSolver.h"
-#include "flexroute/statespace/ConstructionSegment.h"
-#include "flexroute/statespace/Route.h"
+#include "flexroute/geometry/ConstructionSegment.h"
+#include "flexroute/geometry/Route.h"
 
 using namespace flexroute;
 

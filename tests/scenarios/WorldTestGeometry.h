@@ -15,7 +15,7 @@
 #include <Eigen/Geometry>
 
 #include "flexroute/scenarios/Scenario.h"
-#include "flexroute/statespace/CurvePiece.h"
+#include "flexroute/geometry/CurvePiece.h"
 
 namespace flexroute::worldtest
 {

@@ -7,12 +7,10 @@
 #include <ompl/base/State.h>
 
 #include "flexroute/statespace/RouteStateSpace.h"
+#include "geometry/GeometryTestSupport.h"
 
 namespace flexroute::test
 {
-    /** The coordinate axes. */
-    inline const Eigen::Vector3d X{1.0, 0.0, 0.0}, Y{0.0, 1.0, 0.0}, Z{0.0, 0.0, 1.0};
-
     /** The position of a RouteStateSpace state. */
     inline Eigen::Vector3d positionOf(const ompl::base::State *state)
     {

@@ -13,9 +13,9 @@
 #include "flexroute/rod/BoxContact.h"
 #include "flexroute/rod/CenterLine.h"
 #include "flexroute/rod/CosseratRod.h"
-#include "flexroute/rod/IpoptMinimizer.h"
-#include "flexroute/rod/LocalRefiner.h"
-#include "flexroute/rod/NelderMead.h"
+#include "flexroute/optimizers/IpoptMinimizer.h"
+#include "flexroute/refinement/LocalRefiner.h"
+#include "flexroute/optimizers/NelderMead.h"
 
 namespace
 {

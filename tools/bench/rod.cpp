@@ -11,10 +11,10 @@
 #include "flexroute/rod/CenterLine.h"
 #include "flexroute/rod/CosseratRod.h"
 #include "flexroute/rod/EquilibriumSolver.h"
-#include "flexroute/rod/WorldContactField.h"
+#include "flexroute/refinement/WorldContactField.h"
 #include "flexroute/scenarios/World.h"
-#include "flexroute/statespace/ConstructionSegment.h"
-#include "flexroute/statespace/Route.h"
+#include "flexroute/geometry/ConstructionSegment.h"
+#include "flexroute/geometry/Route.h"
 
 using namespace flexroute;
 

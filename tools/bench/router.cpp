@@ -33,7 +33,7 @@
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
-#include "flexroute/scene/EngineBay.h"
+#include "flexroute/scenes/EngineBay.h"
 
 namespace
 {
@@ -138,10 +138,10 @@ namespace
             const std::filesystem::path directory =
                 std::filesystem::temp_directory_path() / "flexroute-bench-engine-bay";
             std::filesystem::create_directories(directory);
-            scene::EngineBayOptions options;
+            scenes::EngineBayOptions options;
             options.seed = 1;
-            options.detail = scene::SceneDetail::Full;
-            scene::writeEngineBay(scene::generateEngineBay(options), options, directory.string());
+            options.detail = scenes::SceneDetail::Full;
+            scenes::writeEngineBay(scenes::generateEngineBay(options), options, directory.string());
             return (directory / "engine-bay.yaml").string();
         }();
         return file;

@@ -6,7 +6,7 @@
 #include <random>
 #include <vector>
 
-#include "flexroute/statespace/Steering.h"
+#include "flexroute/geometry/Steering.h"
 
 namespace
 {

@@ -13,17 +13,17 @@
 #include "Options.h"
 #include "OutputDirectory.h"
 #include "Progress.h"
-#include "RefinedJson.h"
-#include "RouteJson.h"
-#include "flexroute/loop/ClearanceProfiles.h"
+#include "flexroute/result/RefinedJson.h"
+#include "flexroute/result/RouteJson.h"
+#include "flexroute/outputs/ClearanceProfiles.h"
 #include "flexroute/loop/FeedbackLoop.h"
 #include "flexroute/planners/NominalRouter.h"
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
-#include "flexroute/statespace/Errors.h"
-#include "flexroute/writers/ReportWriter.h"
+#include "flexroute/common/Errors.h"
+#include "flexroute/outputs/ReportWriter.h"
 
 namespace flexroute::cli
 {

@@ -11,7 +11,7 @@
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
-#include "flexroute/writers/RouteVerifier.h"
+#include "flexroute/result/RouteVerifier.h"
 
 namespace flexroute::cli
 {

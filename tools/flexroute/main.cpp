@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "Commands.h"
-#include "flexroute/scene/MakeSceneCommand.h"
 
 namespace
 {

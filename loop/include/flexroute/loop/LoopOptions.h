@@ -4,9 +4,9 @@
 #include <cstddef>
 #include <limits>
 
-#include "flexroute/rod/IpoptMinimizer.h"
-#include "flexroute/rod/LocalRefiner.h"
-#include "flexroute/rod/NelderMead.h"
+#include "flexroute/optimizers/IpoptMinimizer.h"
+#include "flexroute/refinement/LocalRefiner.h"
+#include "flexroute/optimizers/NelderMead.h"
 
 namespace flexroute
 {

@@ -9,7 +9,7 @@
 #include "flexroute/planners/RouterSettings.h"
 #include "flexroute/planners/RoutingEnvironment.h"
 #include "flexroute/planners/Sweep.h"
-#include "flexroute/statespace/Pose.h"
+#include "flexroute/geometry/Pose.h"
 
 namespace flexroute
 {

@@ -11,9 +11,9 @@
 #include "flexroute/planners/RoutingEnvironment.h"
 #include "flexroute/planners/SpatialGrid.h"
 #include "flexroute/planners/Stencil.h"
-#include "flexroute/statespace/Pose.h"
-#include "flexroute/statespace/Route.h"
-#include "flexroute/statespace/Steering.h"
+#include "flexroute/geometry/Pose.h"
+#include "flexroute/geometry/Route.h"
+#include "flexroute/geometry/Steering.h"
 
 namespace flexroute
 {

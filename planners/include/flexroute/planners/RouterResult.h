@@ -6,7 +6,7 @@
 #include <functional>
 #include <string>
 
-#include "flexroute/statespace/Route.h"
+#include "flexroute/geometry/Route.h"
 
 namespace flexroute
 {

@@ -4,7 +4,7 @@
 #include <cstddef>
 
 #include "flexroute/scenarios/Scenario.h"
-#include "flexroute/statespace/ManufacturingRules.h"
+#include "flexroute/geometry/ManufacturingRules.h"
 
 namespace flexroute
 {

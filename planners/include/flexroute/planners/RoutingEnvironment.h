@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 
 #include "flexroute/scenarios/Scenario.h"
-#include "flexroute/statespace/ConstructionSegment.h"
+#include "flexroute/geometry/ConstructionSegment.h"
 
 namespace flexroute
 {

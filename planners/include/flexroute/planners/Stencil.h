@@ -6,8 +6,8 @@
 #include <Eigen/Core>
 
 #include "flexroute/planners/DirectionGrid.h"
-#include "flexroute/statespace/ConstructionSegment.h"
-#include "flexroute/statespace/ManufacturingRules.h"
+#include "flexroute/geometry/ConstructionSegment.h"
+#include "flexroute/geometry/ManufacturingRules.h"
 
 namespace flexroute
 {

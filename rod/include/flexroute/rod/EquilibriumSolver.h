@@ -6,7 +6,7 @@
 #include "flexroute/rod/BandedHessian.h"
 #include "flexroute/rod/CosseratRod.h"
 #include "flexroute/rod/SolveReport.h"
-#include "flexroute/rod/StopToken.h"
+#include "flexroute/common/StopToken.h"
 
 namespace flexroute
 {

@@ -3,13 +3,12 @@
 
 #include <optional>
 
-#include "flexroute/scenarios/Scenario.h"
-
 namespace flexroute
 {
     /** \brief Mechanical properties of the rod in SI units (N, m, kg) — the rod's internal units.
 
-        Lengths of the world (routes, radius in Component) are millimetres; fromComponent() converts.
+        Lengths of the world (routes, radii) are millimetres; rodPropertiesOf() (refinement/) converts a
+        scenario's component.
         Axial and shear stiffness are optional: the rod caps them (and uses the cap when absent) at
         axialCapFactor · EI / h² with h the rest element length, which keeps the axial strain far
         below 1e-3 for any realistic load while keeping the Hessian well conditioned (see docs/rod.md).
@@ -25,10 +24,6 @@ namespace flexroute
         double radius{0.001};                      ///< outer radius of the cross-section [m], > 0
         std::optional<double> contactStiffness;    ///< K^C [N/m^{2.5}], > 0 when given
         double axialCapFactor{1.0e3};              ///< cap of EA and GA in units of EI / h², > 0
-
-        /** \brief From the scenario's component: material (SI) and radius (mm → m).
-            \throws InvalidArgument if the component has no material or a value is out of range. */
-        static RodProperties fromComponent(const Component &component);
 
         /** \brief Checks every field. \throws InvalidArgument naming the offending field and value. */
         void validate() const;

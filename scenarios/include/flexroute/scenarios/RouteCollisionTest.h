@@ -5,7 +5,7 @@
 #include <memory>
 
 #include "flexroute/scenarios/World.h"
-#include "flexroute/statespace/Route.h"
+#include "flexroute/geometry/Route.h"
 
 namespace flexroute
 {

@@ -8,8 +8,8 @@
 
 #include <Eigen/Core>
 
-#include "flexroute/statespace/ManufacturingRules.h"
-#include "flexroute/statespace/Pose.h"
+#include "flexroute/geometry/ManufacturingRules.h"
+#include "flexroute/geometry/Pose.h"
 
 namespace flexroute
 {

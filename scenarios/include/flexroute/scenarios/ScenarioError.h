@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "flexroute/statespace/Errors.h"
+#include "flexroute/common/Errors.h"
 
 namespace flexroute
 {

@@ -10,9 +10,9 @@
 #include "flexroute/scenarios/Obstacle.h"
 #include "flexroute/scenarios/Scenario.h"
 #include "flexroute/scenarios/WorldOptions.h"
-#include "flexroute/statespace/ConstructionSegment.h"
-#include "flexroute/statespace/CurvePiece.h"
-#include "flexroute/statespace/Route.h"
+#include "flexroute/geometry/ConstructionSegment.h"
+#include "flexroute/geometry/CurvePiece.h"
+#include "flexroute/geometry/Route.h"
 
 namespace flexroute
 {

@@ -7,7 +7,7 @@
 
 #include <Eigen/Core>
 
-#include "flexroute/statespace/Pose.h"
+#include "flexroute/geometry/Pose.h"
 #include "flexroute/statespace/S2StateSpace.h"
 
 namespace flexroute

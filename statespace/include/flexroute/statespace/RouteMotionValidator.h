@@ -7,7 +7,7 @@
 #include <ompl/base/MotionValidator.h>
 #include <ompl/base/SpaceInformation.h>
 
-#include "flexroute/statespace/Route.h"
+#include "flexroute/geometry/Route.h"
 #include "flexroute/statespace/RouteStateSpace.h"
 
 namespace flexroute

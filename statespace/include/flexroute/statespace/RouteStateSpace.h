@@ -3,11 +3,11 @@
 
 #include <cstdint>
 
-#include "flexroute/statespace/ManufacturingRules.h"
-#include "flexroute/statespace/Pose.h"
+#include "flexroute/geometry/ManufacturingRules.h"
+#include "flexroute/geometry/Pose.h"
 #include "flexroute/statespace/PoseStateSpace.h"
-#include "flexroute/statespace/Route.h"
-#include "flexroute/statespace/Steering.h"
+#include "flexroute/geometry/Route.h"
+#include "flexroute/geometry/Steering.h"
 
 namespace flexroute
 {

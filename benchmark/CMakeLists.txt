@@ -1,0 +1,6 @@
+# flexroute::benchmark — OMPL's planners by name (the planner registry) and a scenario as an OMPL
+# SimpleSetup (RoutingProblem): what the OMPL benchmark program runs.
+file(GLOB FLEXROUTE_BENCHMARK_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+flexroute_library(benchmark
+  SOURCES ${FLEXROUTE_BENCHMARK_SOURCES}
+  PUBLIC_DEPS flexroute::planners)

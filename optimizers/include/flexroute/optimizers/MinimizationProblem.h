@@ -1,0 +1,46 @@
+#ifndef FLEXROUTE_OPTIMIZERS_MINIMIZATIONPROBLEM_H
+#define FLEXROUTE_OPTIMIZERS_MINIMIZATIONPROBLEM_H
+
+#include <functional>
+
+#include <Eigen/Core>
+
+#include "flexroute/optimizers/BoxBounds.h"
+#include "flexroute/common/StopToken.h"
+
+namespace flexroute
+{
+    /** \brief An objective f(x); returns +inf (or NaN, treated as +inf) for a failed evaluation. */
+    using ObjectiveFunction = std::function<double(const Eigen::VectorXd &)>;
+
+    /** \brief Inequality constraints g(x) >= 0 (a vector of constraintCount values; non-finite values
+        mark a failed evaluation). They should be smooth: aggregate many minima with KS first. */
+    using ConstraintFunction = std::function<Eigen::VectorXd(const Eigen::VectorXd &)>;
+
+    /** \brief A measure of constraint violation v(x) >= 0 (0 = feasible; +inf or NaN = failed). */
+    using ViolationFunction = std::function<double(const Eigen::VectorXd &)>;
+
+    /** \brief minimise f(x) subject to lower <= x <= upper and, for optimisers that support it, g(x) >= 0. */
+    struct MinimizationProblem
+    {
+        ObjectiveFunction objective;       ///< required
+        BoxBounds bounds;                  ///< the box and the variable scales
+        Eigen::VectorXd start;             ///< starting point (projected into the box)
+        int constraintCount{0};            ///< number of components of g
+        ConstraintFunction constraints;    ///< required when constraintCount > 0
+        /** Optional, for optimisers that rank points feasibility-first (NelderMead): any point with
+            v = 0 beats any point with v > 0, a smaller v beats a larger one, and f decides among
+            points of equal v (Deb 2000). Empty: every point counts as feasible. */
+        ViolationFunction violation;
+        /** Polled by the optimiser before and after every evaluation: when it asks to stop, the
+            optimiser returns at once with its best point so far (an evaluation that was under way is
+            discarded) and termination Cancelled or TimeLimit. Default: never stops. */
+        StopToken stop;
+
+        /** \brief \throws InvalidArgument if the objective is missing, the start does not match the
+            bounds or is not finite, constraintCount < 0, or constraints are announced but missing. */
+        void validate() const;
+    };
+}  // namespace flexroute
+
+#endif

@@ -1,0 +1,85 @@
+#ifndef FLEXROUTE_RESULT_ROUTEVERIFIER_H
+#define FLEXROUTE_RESULT_ROUTEVERIFIER_H
+
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "flexroute/scenarios/Scenario.h"
+#include "flexroute/scenarios/World.h"
+
+namespace flexroute
+{
+    /** \brief One broken rule found by verifyRoute(), with the actual and the required value. */
+    struct RouteViolation
+    {
+        std::string check;    ///< the check's name, e.g. "ports", "collision"
+        std::string where;    ///< e.g. "nominal.segments[3]", "s=[120.25, 130.5]"
+        double actual{0.0};
+        double required{0.0};
+        std::string message;  ///< one line: where, what, actual and required value
+    };
+
+    /** \brief The outcome of one named check. */
+    struct RouteCheck
+    {
+        std::string name;
+        bool passed{true};
+        int violations{0};
+    };
+
+    /** \brief Tolerances of verifyRoute() (absolute, in mm or for unit vectors). */
+    struct VerificationTolerances
+    {
+        double position{1e-6};    ///< ports, joints, arc geometry, sample positions [mm]
+        double direction{1e-6};   ///< |t_a − t_b| for unit tangents and normals
+        double figure{1e-6};      ///< reported figures, relative to max(1, |value|)
+        double sampleStep{0.25};  ///< dense collision sampling step [mm] (> 0, <= 0.25 is the contract)
+        double refinedPort{1e-4}; ///< refined end positions vs the ports [mm]
+        double refinedLength{1e-3};  ///< refined length vs the sample polyline, relative
+    };
+
+    /** \brief What verifyRoute() found: every check with its status, each violation, notes, and
+        the recomputed figures. */
+    struct VerificationReport
+    {
+        std::vector<RouteCheck> checks;
+        std::vector<RouteViolation> violations;  ///< at most a few per check; RouteCheck::violations counts all
+        std::vector<std::string> notes;          ///< what was not or only partly verifiable, warnings
+        double length{0.0};              ///< recomputed from the segments [mm]
+        int arcCount{0};
+        double minBendRadius{0.0};       ///< +inf without arcs
+        double minStraightLength{0.0};   ///< spec convention (end runs doubled); +inf without arcs
+        double minClearance{0.0};        ///< dense minimum of d − radius along the centre-line [mm]
+        std::size_t denseSamples{0};
+
+        /** \brief True when no violation was found. */
+        bool ok() const { return violations.empty(); }
+        /** \brief Human-readable report: one line per check (PASS/FAIL), each violation, the notes. */
+        std::string text() const;
+    };
+
+    /** \brief Independently checks a route.json object (docs/route.md) against its scenario and
+        world, trusting nothing the router computed: the geometry is rebuilt from
+        `nominal.segments` alone. Checks: each segment self-consistent (arc start/end on the circle,
+        in the plane of the unit normal, end = start turned by angle, length = radius·angle; line
+        length = |end − start|), ports (position and tangent), C¹ continuity at every joint, every
+        arc radius one of component.bend_radii and >= min_bend_radius, the straight rules (interior
+        runs >= l_min, first/last >= l_min / 2, consecutive lines merged), collision freedom by
+        sampling every VerificationTolerances::sampleStep against World::distance (exact): clearance
+        >= component.clearance, and >= 0 on the first and last l_min / 2 (the port legs), the
+        centre-line inside World::bounds(), and the reported figures (length, min_bend_radius,
+        min_straight_length, min_clearance, bends, the samples' s, positions, tangents and
+        clearances; for `refined`: its samples' clearances, min_clearance, min_bend_radius, length,
+        end positions and `feasible`) equal to the recomputed ones; `nominal.cost` at least
+        w_L·length + w_N·bends with the scenario's weights (Eq. 12 without its clearance term, N the
+        number of bends as docs/router.md reads it).
+        \throws InvalidArgument naming the key when the JSON lacks a required key or holds a value of
+        the wrong type (a structurally broken file, not a broken route), or when a tolerance is not
+        positive. A route with status other than "solved" is reported as a violation. */
+    VerificationReport verifyRoute(const Scenario &scenario, const World &world, const nlohmann::json &routeJson,
+                                   const VerificationTolerances &tolerances = {});
+}  // namespace flexroute
+
+#endif

@@ -1,0 +1,710 @@
+#include "flexroute/result/RouteVerifier.h"
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <sstream>
+
+#include <Eigen/Geometry>
+
+#include "flexroute/common/Format.h"
+#include "JsonAccess.h"
+#include "flexroute/common/Constants.h"
+#include "flexroute/common/Errors.h"
+#include "flexroute/result/Centreline.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        constexpr std::size_t kViolationsListedPerCheck = 5;
+        constexpr double kMaxSampleGap = 1.0;  // docs/route.md: samples at most 1 mm apart
+
+        using detail::fixed;
+        using detail::general;
+
+        std::string vec(const Eigen::Vector3d &v)
+        {
+            return "[" + general(v.x()) + ", " + general(v.y()) + ", " + general(v.z()) + "]";
+        }
+
+        /** Collects check outcomes and violations (a bounded number listed per check). */
+        class Collector
+        {
+        public:
+            explicit Collector(VerificationReport &report) : report_(report) {}
+
+            void begin(const std::string &name)
+            {
+                if (index_.count(name) == 0)
+                {
+                    index_[name] = report_.checks.size();
+                    report_.checks.push_back({name, true, 0});
+                }
+            }
+
+            void fail(const std::string &check, const std::string &where, double actual, double required,
+                      const std::string &what)
+            {
+                begin(check);
+                RouteCheck &entry = report_.checks[index_[check]];
+                entry.passed = false;
+                ++entry.violations;
+                if (static_cast<std::size_t>(entry.violations) <= kViolationsListedPerCheck)
+                    report_.violations.push_back({check, where, actual, required, where + ": " + what});
+            }
+
+            void note(const std::string &text) { report_.notes.push_back(text); }
+
+        private:
+            VerificationReport &report_;
+            std::map<std::string, std::size_t> index_;
+        };
+
+        /** The geometry rebuilt from the JSON alone. */
+        struct Chain
+        {
+            std::vector<CurvePiece> pieces;
+            std::vector<double> offsets;  // arc length at each piece's start
+            double length{0.0};
+        };
+
+        double geometricLength(const CurvePiece &piece)
+        {
+            return piece.isArc() ? piece.radius * piece.angle : (piece.end - piece.start).norm();
+        }
+
+        /** Position and tangent at local arc length u of a piece, from its start, center, unit normal. */
+        std::pair<Eigen::Vector3d, Eigen::Vector3d> pointOn(const CurvePiece &piece, double u)
+        {
+            if (!piece.isArc())
+                return {piece.start + u * piece.startTangent, piece.startTangent};
+            const Eigen::Vector3d n = piece.normal.normalized();
+            const Eigen::Vector3d a = piece.start - piece.center;
+            const Eigen::Vector3d b = n.cross(a);
+            const double phi = u / piece.radius;
+            const Eigen::Vector3d p = piece.center + std::cos(phi) * a + std::sin(phi) * b;
+            const Eigen::Vector3d t = (std::cos(phi) * b - std::sin(phi) * a) / piece.radius;
+            return {p, t};
+        }
+
+        std::pair<Eigen::Vector3d, Eigen::Vector3d> pointAt(const Chain &chain, double s)
+        {
+            std::size_t i = 0;
+            while (i + 1 < chain.pieces.size() && s > chain.offsets[i] + geometricLength(chain.pieces[i]))
+                ++i;
+            const CurvePiece &piece = chain.pieces[i];
+            return pointOn(piece, std::clamp(s - chain.offsets[i], 0.0, geometricLength(piece)));
+        }
+
+        std::string segmentKey(std::size_t i)
+        {
+            return "nominal.segments[" + std::to_string(i) + "]";
+        }
+
+        class Verifier
+        {
+        public:
+            Verifier(const Scenario &scenario, const World &world, const nlohmann::json &route,
+                     const VerificationTolerances &tolerances, VerificationReport &report)
+              : scenario_(scenario), world_(world), route_(route), tol_(tolerances), report_(report), out_(report)
+            {
+            }
+
+            void run()
+            {
+                checkHeader();
+                if (!route_.contains("nominal"))
+                {
+                    out_.fail("status", "nominal", 0, 1, "missing: nothing to verify");
+                    return;
+                }
+                chain_.pieces = piecesFromRouteJson(route_);
+                if (chain_.pieces.empty())
+                {
+                    out_.fail("segments", "nominal.segments", 0, 1, "empty: a route needs at least one segment");
+                    return;
+                }
+                double offset = 0.0;
+                for (const CurvePiece &piece : chain_.pieces)
+                {
+                    chain_.offsets.push_back(offset);
+                    offset += geometricLength(piece);
+                }
+                chain_.length = offset;
+                report_.length = offset;
+                checkSegments();
+                checkPorts();
+                checkJoints();
+                checkRadii();
+                checkStraights();
+                checkCollisionAndBounds();
+                checkFigures();
+                checkSamples();
+                checkRefined();
+            }
+
+        private:
+            bool near(double a, double b) const { return std::abs(a - b) <= tol_.figure * std::max(1.0, std::abs(b)); }
+
+            void checkHeader()
+            {
+                out_.begin("status");
+                const nlohmann::json &format = detail::member(route_, "format", "");
+                if (format != "flexroute-route/1")
+                    out_.fail("status", "format", 0, 0, "is " + format.dump() + ", required \"flexroute-route/1\"");
+                const nlohmann::json &status = detail::member(route_, "status", "");
+                if (status != "solved")
+                    out_.fail("status", "status", 0, 0, "is " + status.dump() + ", required \"solved\"");
+            }
+
+            void checkSegments()
+            {
+                out_.begin("segments");
+                for (std::size_t i = 0; i < chain_.pieces.size(); ++i)
+                {
+                    const CurvePiece &piece = chain_.pieces[i];
+                    const std::string key = segmentKey(i);
+                    if (!piece.isArc())
+                    {
+                        const double chord = (piece.end - piece.start).norm();
+                        if (!(chord > 0.0))
+                            out_.fail("segments", key, chord, 0, "line has zero length (no tangent)");
+                        if (std::abs(piece.length - chord) > tol_.position * std::max(1.0, chord))
+                            out_.fail("segments", key + ".length", piece.length, chord,
+                                      "line length " + general(piece.length) + " != |end - start| = " + general(chord));
+                        continue;
+                    }
+                    checkArc(piece, key);
+                }
+            }
+
+            void checkArc(const CurvePiece &arc, const std::string &key)
+            {
+                const double nNorm = arc.normal.norm();
+                if (std::abs(nNorm - 1.0) > tol_.direction)
+                    out_.fail("segments", key + ".normal", nNorm, 1.0, "normal has length " + general(nNorm) + ", required 1");
+                if (!(arc.radius > 0.0))
+                {
+                    out_.fail("segments", key + ".radius", arc.radius, 0.0, "radius " + general(arc.radius) + " must be > 0");
+                    return;
+                }
+                if (!(arc.angle > 0.0 && arc.angle < kPi))
+                    out_.fail("segments", key + ".angle", arc.angle, kPi, "angle " + general(arc.angle) + " must be in (0, pi)");
+                const Eigen::Vector3d n = nNorm > 0.0 ? Eigen::Vector3d(arc.normal / nNorm) : Eigen::Vector3d::UnitZ();
+                const double tol = tol_.position * std::max(1.0, arc.radius);
+                for (const auto &[name, point] : {std::pair<const char *, Eigen::Vector3d>{"start", arc.start}, {"end", arc.end}})
+                {
+                    const double r = (point - arc.center).norm();
+                    if (std::abs(r - arc.radius) > tol)
+                        out_.fail("segments", key + "." + name, r, arc.radius,
+                                  std::string(name) + " is " + general(r) + " from center, required radius " + general(arc.radius));
+                    const double offPlane = (point - arc.center).dot(n);
+                    if (std::abs(offPlane) > tol)
+                        out_.fail("segments", key + "." + name, offPlane, 0.0,
+                                  std::string(name) + " lies " + general(offPlane) + " off the arc plane, required 0");
+                }
+                const Eigen::Vector3d turnedEnd = pointOn(arc, arc.radius * arc.angle).first;
+                const double endGap = (turnedEnd - arc.end).norm();
+                if (endGap > tol)
+                    out_.fail("segments", key + ".end", endGap, 0.0,
+                              "end " + vec(arc.end) + " is " + general(endGap) + " from start turned by angle about normal " +
+                                  vec(turnedEnd) + ", required 0");
+                const double expected = arc.radius * arc.angle;
+                if (std::abs(arc.length - expected) > tol_.position * std::max(1.0, expected))
+                    out_.fail("segments", key + ".length", arc.length, expected,
+                              "arc length " + general(arc.length) + " != radius * angle = " + general(expected));
+            }
+
+            void checkPorts()
+            {
+                out_.begin("ports");
+                const CurvePiece &first = chain_.pieces.front();
+                const CurvePiece &last = chain_.pieces.back();
+                checkPort("start.position", first.start, scenario_.start.position, tol_.position);
+                checkPort("start.direction", first.startTangent, scenario_.start.direction, tol_.direction);
+                checkPort("goal.position", last.end, scenario_.goal.position, tol_.position);
+                checkPort("goal.direction", last.endTangent, scenario_.goal.direction, tol_.direction);
+            }
+
+            void checkPort(const std::string &key, const Eigen::Vector3d &actual, const Eigen::Vector3d &required, double tol)
+            {
+                const double gap = (actual - required).norm();
+                if (gap > tol)
+                    out_.fail("ports", key, gap, 0.0,
+                              "route has " + vec(actual) + ", scenario " + vec(required) + " (off by " + general(gap) +
+                                  ", required <= " + general(tol) + ")");
+            }
+
+            void checkJoints()
+            {
+                out_.begin("continuity");
+                for (std::size_t i = 0; i + 1 < chain_.pieces.size(); ++i)
+                {
+                    const CurvePiece &a = chain_.pieces[i];
+                    const CurvePiece &b = chain_.pieces[i + 1];
+                    const std::string where = "joint " + segmentKey(i) + " -> [" + std::to_string(i + 1) + "] at s=" +
+                                              fixed(chain_.offsets[i + 1], 3);
+                    const double gap = (a.end - b.start).norm();
+                    if (gap > tol_.position)
+                        out_.fail("continuity", where, gap, 0.0,
+                                  "position gap " + general(gap) + " mm, required <= " + general(tol_.position));
+                    const double turn = (a.endTangent - b.startTangent).norm();
+                    if (turn > tol_.direction)
+                    {
+                        const double degrees = 2.0 * std::asin(std::min(1.0, 0.5 * turn)) * 180.0 / kPi;
+                        out_.fail("continuity", where, degrees, 0.0,
+                                  "tangent kink of " + general(degrees) + " deg, required 0 (C1)");
+                    }
+                }
+            }
+
+            void checkRadii()
+            {
+                out_.begin("bend radii");
+                const Component &component = scenario_.component;
+                std::vector<double> allowed = component.bendRadii.empty() ? std::vector<double>{component.minBendRadius}
+                                                                          : component.bendRadii;
+                report_.minBendRadius = kInfinity;
+                for (std::size_t i = 0; i < chain_.pieces.size(); ++i)
+                {
+                    const CurvePiece &piece = chain_.pieces[i];
+                    if (!piece.isArc())
+                        continue;
+                    ++report_.arcCount;
+                    report_.minBendRadius = std::min(report_.minBendRadius, piece.radius);
+                    const std::string key = segmentKey(i) + ".radius";
+                    if (piece.radius < component.minBendRadius * (1.0 - 1e-9))
+                        out_.fail("bend radii", key, piece.radius, component.minBendRadius,
+                                  "radius " + general(piece.radius) + " < min_bend_radius " + general(component.minBendRadius));
+                    const bool isAllowed = std::any_of(allowed.begin(), allowed.end(), [&](double r) {
+                        return std::abs(piece.radius - r) <= 1e-9 * r + tol_.position;
+                    });
+                    if (!isAllowed)
+                    {
+                        std::string list;
+                        for (double r : allowed)
+                            list += (list.empty() ? "" : ", ") + general(r);
+                        const double closest = *std::min_element(allowed.begin(), allowed.end(), [&](double x, double y) {
+                            return std::abs(x - piece.radius) < std::abs(y - piece.radius);
+                        });
+                        out_.fail("bend radii", key, piece.radius, closest,
+                                  "radius " + general(piece.radius) + " is not an allowed bend radius {" + list + "}");
+                    }
+                }
+            }
+
+            /** Straight runs with consecutive lines merged: (start s, length) for each; arcs split runs. */
+            std::vector<std::pair<double, double>> straightRuns() const
+            {
+                std::vector<std::pair<double, double>> runs{{0.0, 0.0}};
+                for (std::size_t i = 0; i < chain_.pieces.size(); ++i)
+                {
+                    const CurvePiece &piece = chain_.pieces[i];
+                    if (piece.isArc())
+                        runs.push_back({chain_.offsets[i] + geometricLength(piece), 0.0});
+                    else
+                        runs.back().second += geometricLength(piece);
+                }
+                return runs;
+            }
+
+            void checkStraights()
+            {
+                out_.begin("straight runs");
+                const double lmin = scenario_.component.minStraightLength;
+                const auto runs = straightRuns();
+                report_.minStraightLength = kInfinity;
+                if (report_.arcCount == 0)
+                {
+                    if (runs.front().second < 0.5 * lmin - tol_.position)
+                        out_.fail("straight runs", "s=0", runs.front().second, 0.5 * lmin,
+                                  "the only straight run is " + general(runs.front().second) + " mm, required >= l_min/2 = " +
+                                      general(0.5 * lmin));
+                    return;
+                }
+                for (std::size_t k = 0; k < runs.size(); ++k)
+                {
+                    const bool end = k == 0 || k + 1 == runs.size();
+                    const double required = end ? 0.5 * lmin : lmin;
+                    const double length = runs[k].second;
+                    report_.minStraightLength = std::min(report_.minStraightLength, end ? 2.0 * length : length);
+                    if (length < required - tol_.position)
+                        out_.fail("straight runs", "s=" + fixed(runs[k].first, 3), length, required,
+                                  std::string(end ? (k == 0 ? "first" : "last") : "interior") + " straight run is " +
+                                      general(length) + " mm, required >= " + (end ? "l_min/2 = " : "l_min = ") +
+                                      general(required));
+                }
+            }
+
+            void checkCollisionAndBounds()
+            {
+                out_.begin("collision");
+                out_.begin("bounds");
+                if (!(tol_.sampleStep > 0.0))
+                    throw InvalidArgument("verifyRoute: sample step " + general(tol_.sampleStep) + " must be > 0");
+                const double radius = scenario_.component.radius;
+                const double clearance = scenario_.component.clearance;
+                const double portLeg = 0.5 * scenario_.component.minStraightLength;
+                const Bounds &bounds = world_.bounds();
+                report_.minClearance = kInfinity;
+                Run collision, outside;
+                for (std::size_t i = 0; i < chain_.pieces.size(); ++i)
+                {
+                    const CurvePiece &piece = chain_.pieces[i];
+                    const double length = geometricLength(piece);
+                    const std::size_t steps = std::max<std::size_t>(1, static_cast<std::size_t>(std::ceil(length / tol_.sampleStep)));
+                    for (std::size_t k = i == 0 ? 0 : 1; k <= steps; ++k)
+                    {
+                        const double u = length * static_cast<double>(k) / static_cast<double>(steps);
+                        const double s = chain_.offsets[i] + u;
+                        const Eigen::Vector3d p = pointOn(piece, u).first;
+                        ++report_.denseSamples;
+                        const double value = world_.distance(p) - radius;
+                        report_.minClearance = std::min(report_.minClearance, value);
+                        const bool portLegPart = s < portLeg || s > chain_.length - portLeg;
+                        const double required = portLegPart ? 0.0 : clearance;
+                        collision.step(s, value, required, value < required - tol_.position);
+                        const double outsideBy =
+                            std::max((bounds.min - p).maxCoeff(), (p - bounds.max).maxCoeff());
+                        outside.step(s, outsideBy, 0.0, outsideBy > tol_.position);
+                    }
+                }
+                collision.flush();
+                outside.flush();
+                for (const Run::Span &span : collision.spans)
+                    out_.fail("collision", "s=[" + fixed(span.from, 3) + ", " + fixed(span.to, 3) + "]", span.worst,
+                              span.required,
+                              "clearance down to " + general(span.worst) + " mm at s=" + fixed(span.worstAt, 3) +
+                                  ", required >= " + general(span.required) + " (radius " + general(radius) +
+                                  (span.required > 0.0 ? " + clearance " + general(clearance) : std::string(" on a port leg")) +
+                                  ", exact distance every " + general(tol_.sampleStep) + " mm)");
+                for (const Run::Span &span : outside.spans)
+                    out_.fail("bounds", "s=[" + fixed(span.from, 3) + ", " + fixed(span.to, 3) + "]", span.worst, 0.0,
+                              "centre-line leaves the bounds by up to " + general(span.worst) + " mm, required 0");
+            }
+
+            /** Contiguous stretches of failing samples: one violation per stretch, with its worst value. */
+            struct Run
+            {
+                struct Span
+                {
+                    double from, to, worst, worstAt, required;
+                };
+                std::vector<Span> spans;
+                bool open{false};
+                Span current{};
+                void step(double s, double value, double required, bool failing)
+                {
+                    if (!failing)
+                    {
+                        flush();
+                        return;
+                    }
+                    if (!open || required != current.required)
+                    {
+                        flush();
+                        current = {s, s, value, s, required};
+                        open = true;
+                    }
+                    current.to = s;
+                    const bool worse = required > 0.0 || value <= 0.0 ? value < current.worst : value > current.worst;
+                    if (worse)
+                    {
+                        current.worst = value;
+                        current.worstAt = s;
+                    }
+                }
+                void flush()
+                {
+                    if (open)
+                        spans.push_back(current);
+                    open = false;
+                }
+            };
+
+            void checkFigure(const nlohmann::json &part, const std::string &path, const std::string &key, double recomputed,
+                             double tolerance)
+            {
+                if (!part.contains(key))
+                {
+                    out_.fail("figures", path + "." + key, 0, recomputed, "missing (recomputed " + general(recomputed) + ")");
+                    return;
+                }
+                const nlohmann::json &value = part[key];
+                if (!std::isfinite(recomputed))
+                {
+                    if (!value.is_null())
+                        out_.fail("figures", path + "." + key, value.is_number() ? value.get<double>() : 0.0, recomputed,
+                                  "reported " + value.dump() + ", required null (no arc)");
+                    return;
+                }
+                if (!value.is_number())
+                {
+                    out_.fail("figures", path + "." + key, 0, recomputed,
+                              "reported " + value.dump() + ", recomputed " + general(recomputed));
+                    return;
+                }
+                const double reported = value.get<double>();
+                if (!(std::abs(reported - recomputed) <= tolerance))
+                    out_.fail("figures", path + "." + key, reported, recomputed,
+                              "reported " + general(reported) + ", recomputed " + general(recomputed) + " (tolerance " +
+                                  general(tolerance) + ")");
+            }
+
+            void checkFigures()
+            {
+                out_.begin("figures");
+                const nlohmann::json &nominal = route_["nominal"];
+                auto tolerance = [&](double v) { return tol_.figure * std::max(1.0, std::isfinite(v) ? std::abs(v) : 1.0); };
+                checkFigure(nominal, "nominal", "length", report_.length, tolerance(report_.length));
+                checkFigure(nominal, "nominal", "min_bend_radius", report_.minBendRadius, tolerance(report_.minBendRadius));
+                checkFigure(nominal, "nominal", "min_straight_length", report_.minStraightLength,
+                            tolerance(report_.minStraightLength));
+                if (nominal.contains("bends"))
+                    checkFigure(nominal, "nominal", "bends", report_.arcCount, 0.0);
+                checkMinClearance(nominal);
+                checkCostBound(nominal);
+            }
+
+            /** min_clearance lies between the dense minimum (minus the Lipschitz slack of the dense
+                step) and the dense minimum plus half the largest gap between reported samples. */
+            void checkMinClearance(const nlohmann::json &nominal)
+            {
+                const double reported = detail::numberOrInfAt(nominal, "min_clearance", "nominal");
+                const double dense = report_.minClearance;
+                const double gap = largestSampleGap(nominal);
+                const double low = dense - 0.5 * tol_.sampleStep - tol_.position;
+                const double high = dense + 0.5 * gap + tol_.position;
+                if (std::isinf(dense) && std::isinf(reported))
+                    return;
+                if (!(reported >= low && reported <= high))
+                    out_.fail("figures", "nominal.min_clearance", reported, dense,
+                              "reported " + general(reported) + ", dense minimum " + general(dense) + " (required in [" +
+                                  general(low) + ", " + general(high) + "])");
+            }
+
+            double largestSampleGap(const nlohmann::json &nominal) const
+            {
+                const nlohmann::json &samples = detail::arrayAt(nominal, "samples", "nominal");
+                double gap = 0.0;
+                for (std::size_t i = 1; i < samples.size(); ++i)
+                    gap = std::max(gap, detail::numberAt(samples[i], "s", "nominal.samples[" + std::to_string(i) + "]") -
+                                            detail::numberAt(samples[i - 1], "s", "nominal.samples[" + std::to_string(i - 1) + "]"));
+                return std::min(gap, kMaxSampleGap);
+            }
+
+            void checkCostBound(const nlohmann::json &nominal)
+            {
+                if (!nominal.contains("cost") || !nominal["cost"].is_number())
+                    return;
+                const double cost = nominal["cost"].get<double>();
+                // Eq. 12 with N = the number of bends (docs/router.md): w_L·length + w_N·bends plus a
+                // clearance term >= 0.
+                const RoutingWeights &w = scenario_.routing.weights;
+                const double bound = w.length * report_.length + w.segments * static_cast<double>(report_.arcCount);
+                if (cost < bound - tol_.figure * std::max(1.0, bound))
+                    out_.fail("figures", "nominal.cost", cost, bound,
+                              "reported " + general(cost) + " < w_L * length + w_N * bends = " + general(bound) +
+                                  " (Eq. 12 lower bound)");
+                out_.note("nominal.cost: only the lower bound w_L * length + w_N * bends was checked (the clearance "
+                          "term uses the router's distance field)");
+            }
+
+            void checkSamples()
+            {
+                out_.begin("samples");
+                const nlohmann::json &nominal = route_["nominal"];
+                const std::vector<Configuration> configurations = configurationsFromRouteJson(route_);
+                const std::vector<CentrelineSample> &samples = configurations.front().samples;
+                if (samples.empty())
+                {
+                    out_.fail("samples", "nominal.samples", 0, 2, "empty, required from s=0 to s=length");
+                    return;
+                }
+                (void)nominal;
+                checkSampleRange(samples, "nominal", chain_.length);
+                double minReported = kInfinity;
+                for (std::size_t i = 0; i < samples.size(); ++i)
+                {
+                    const CentrelineSample &sample = samples[i];
+                    const std::string key = "nominal.samples[" + std::to_string(i) + "]";
+                    const auto [p, t] = pointAt(chain_, sample.s);
+                    const double off = (sample.position - p).norm();
+                    if (off > tol_.position * std::max(1.0, chain_.length))
+                        out_.fail("samples", key + ".position", off, 0.0,
+                                  "is " + general(off) + " mm from the segments' point at s=" + fixed(sample.s, 3) + ", required 0");
+                    const double turn = (sample.tangent - t).norm();
+                    if (turn > tol_.direction)
+                        out_.fail("samples", key + ".tangent", turn, 0.0,
+                                  "differs by " + general(turn) + " from the segments' tangent at s=" + fixed(sample.s, 3));
+                    checkSampleClearance(sample, key);
+                    minReported = std::min(minReported, sample.clearance);
+                }
+                const double reported = detail::numberOrInfAt(nominal, "min_clearance", "nominal");
+                if (std::isfinite(minReported) && reported > minReported + tol_.position)
+                    out_.fail("figures", "nominal.min_clearance", reported, minReported,
+                              "reported " + general(reported) + " > the smallest sample clearance " + general(minReported));
+            }
+
+            void checkSampleRange(const std::vector<CentrelineSample> &samples, const std::string &path, double length)
+            {
+                if (std::abs(samples.front().s) > tol_.position)
+                    out_.fail("samples", path + ".samples[0].s", samples.front().s, 0.0, "first s must be 0");
+                if (std::abs(samples.back().s - length) > tol_.position * std::max(1.0, length))
+                    out_.fail("samples", path + ".samples[" + std::to_string(samples.size() - 1) + "].s", samples.back().s,
+                              length, "last s is " + general(samples.back().s) + ", required the length " + general(length));
+                for (std::size_t i = 1; i < samples.size(); ++i)
+                {
+                    const double gap = samples[i].s - samples[i - 1].s;
+                    if (!(gap > 0.0) || gap > kMaxSampleGap + 1e-9)
+                        out_.fail("samples", path + ".samples[" + std::to_string(i) + "].s", gap, kMaxSampleGap,
+                                  "step " + general(gap) + " mm from the previous sample, required in (0, 1]");
+                }
+                for (std::size_t i = 0; i < samples.size(); ++i)
+                {
+                    const double norm = samples[i].tangent.norm();
+                    if (std::abs(norm - 1.0) > tol_.direction)
+                        out_.fail("samples", path + ".samples[" + std::to_string(i) + "].tangent", norm, 1.0,
+                                  "tangent length " + general(norm) + ", required 1");
+                }
+            }
+
+            void checkSampleClearance(const CentrelineSample &sample, const std::string &key)
+            {
+                const double expected = world_.distance(sample.position) - scenario_.component.radius;
+                if (std::isinf(expected) && std::isinf(sample.clearance))
+                    return;
+                if (!(std::abs(sample.clearance - expected) <= tol_.position))
+                    out_.fail("samples", key + ".clearance", sample.clearance, expected,
+                              "reported " + general(sample.clearance) + ", exact distance minus radius " + general(expected));
+            }
+
+            void checkRefined()
+            {
+                if (!route_.contains("refined") || route_["refined"].is_null())
+                    return;
+                out_.begin("refined");
+                const nlohmann::json &refined = route_["refined"];
+                const std::vector<Configuration> configurations = configurationsFromRouteJson(route_);
+                if (configurations.size() < 2 || configurations[1].samples.empty())
+                {
+                    out_.fail("refined", "refined.samples", 0, 2, "empty");
+                    return;
+                }
+                const std::vector<CentrelineSample> &samples = configurations[1].samples;
+                double polyline = 0.0, minClearance = kInfinity, maxCurvature = 0.0;
+                for (std::size_t i = 0; i < samples.size(); ++i)
+                {
+                    if (i > 0)
+                        polyline += (samples[i].position - samples[i - 1].position).norm();
+                    minClearance = std::min(minClearance, samples[i].clearance);
+                    maxCurvature = std::max(maxCurvature, samples[i].curvature);
+                    const double expected = world_.distance(samples[i].position) - scenario_.component.radius;
+                    if (!(std::isinf(expected) && std::isinf(samples[i].clearance)) &&
+                        !(std::abs(samples[i].clearance - expected) <= tol_.position))
+                        out_.fail("refined", "refined.samples[" + std::to_string(i) + "].clearance", samples[i].clearance,
+                                  expected, "reported " + general(samples[i].clearance) + ", exact distance minus radius " +
+                                                general(expected));
+                }
+                const double length = detail::numberAt(refined, "length", "refined");
+                if (std::abs(length - polyline) > tol_.refinedLength * std::max(1.0, polyline))
+                    out_.fail("refined", "refined.length", length, polyline,
+                              "reported " + general(length) + ", sample polyline " + general(polyline));
+                if (std::abs(samples.front().s) > tol_.position ||
+                    std::abs(samples.back().s - length) > tol_.refinedLength * std::max(1.0, length))
+                    out_.fail("refined", "refined.samples[].s", samples.back().s, length,
+                              "samples must run from s=0 to s=length");
+                checkRefinedPort("refined start", samples.front().position, scenario_.start.position);
+                checkRefinedPort("refined end", samples.back().position, scenario_.goal.position);
+                const double reportedMin = detail::numberOrInfAt(refined, "min_clearance", "refined");
+                if (!(std::isinf(reportedMin) && std::isinf(minClearance)) && !(std::abs(reportedMin - minClearance) <= tol_.position))
+                    out_.fail("refined", "refined.min_clearance", reportedMin, minClearance,
+                              "reported " + general(reportedMin) + ", smallest sample clearance " + general(minClearance));
+                checkRefinedBendRadius(refined, maxCurvature);
+                checkRefinedFeasible(refined, minClearance, maxCurvature);
+            }
+
+            void checkRefinedPort(const std::string &where, const Eigen::Vector3d &actual, const Eigen::Vector3d &port)
+            {
+                const double gap = (actual - port).norm();
+                if (gap > tol_.refinedPort)
+                    out_.fail("refined", where, gap, 0.0,
+                              "is " + vec(actual) + ", port " + vec(port) + " (off by " + general(gap) + ", required <= " +
+                                  general(tol_.refinedPort) + ")");
+            }
+
+            void checkRefinedBendRadius(const nlohmann::json &refined, double maxCurvature)
+            {
+                if (!refined.contains("min_bend_radius") || maxCurvature <= 0.0)
+                    return;
+                const double reported = detail::numberOrInfAt(refined, "min_bend_radius", "refined");
+                const double expected = 1.0 / maxCurvature;
+                if (!(std::abs(reported - expected) <= tol_.figure * std::max(1.0, expected)))
+                    out_.fail("refined", "refined.min_bend_radius", reported, expected,
+                              "reported " + general(reported) + ", 1 / max sample curvature " + general(expected));
+            }
+
+            void checkRefinedFeasible(const nlohmann::json &refined, double minClearance, double maxCurvature)
+            {
+                const double rmin = scenario_.component.minBendRadius;
+                const bool feasible = minClearance >= 0.0 && maxCurvature <= (1.0 / rmin) * (1.0 + 1e-9);
+                if (refined.contains("feasible") && refined["feasible"].is_boolean() && refined["feasible"].get<bool>() != feasible)
+                    out_.fail("refined", "refined.feasible", refined["feasible"].get<bool>(), feasible,
+                              std::string("reported ") + (feasible ? "false" : "true") + ", recomputed " +
+                                  (feasible ? "true" : "false") + " (min clearance " + general(minClearance) +
+                                  ", min bend radius " + general(maxCurvature > 0.0 ? 1.0 / maxCurvature : kInfinity) + ")");
+                if (!feasible)
+                    out_.note("refined: the equilibrium shape is not feasible (min clearance " + general(minClearance) +
+                              " mm, min bend radius " + general(maxCurvature > 0.0 ? 1.0 / maxCurvature : kInfinity) + " mm)");
+            }
+
+            const Scenario &scenario_;
+            const World &world_;
+            const nlohmann::json &route_;
+            const VerificationTolerances &tol_;
+            VerificationReport &report_;
+            Collector out_;
+            Chain chain_;
+        };
+    }  // namespace
+
+    std::string VerificationReport::text() const
+    {
+        std::ostringstream out;
+        for (const RouteCheck &check : checks)
+        {
+            out << (check.passed ? "PASS " : "FAIL ") << check.name;
+            if (!check.passed)
+                out << " (" << check.violations << " violation" << (check.violations == 1 ? "" : "s") << ")";
+            out << '\n';
+            std::size_t listed = 0;
+            for (const RouteViolation &violation : violations)
+                if (violation.check == check.name)
+                {
+                    out << "  " << violation.message << '\n';
+                    ++listed;
+                }
+            if (static_cast<int>(listed) < check.violations)
+                out << "  ... and " << check.violations - static_cast<int>(listed) << " more\n";
+        }
+        for (const std::string &note : notes)
+            out << "note: " << note << '\n';
+        out << (ok() ? "route verified" : "route NOT verified") << ": length " << detail::fixed(length, 3) << " mm, "
+            << arcCount << " arcs, min clearance " << detail::general(minClearance) << " mm over " << denseSamples
+            << " dense samples\n";
+        return out.str();
+    }
+
+    VerificationReport verifyRoute(const Scenario &scenario, const World &world, const nlohmann::json &routeJson,
+                                   const VerificationTolerances &tolerances)
+    {
+        if (!(tolerances.position > 0.0 && tolerances.direction > 0.0 && tolerances.figure > 0.0 &&
+              tolerances.sampleStep > 0.0 && tolerances.refinedPort > 0.0 && tolerances.refinedLength > 0.0))
+            throw InvalidArgument("verifyRoute: every tolerance must be > 0");
+        VerificationReport report;
+        Verifier(scenario, world, routeJson, tolerances, report).run();
+        return report;
+    }
+}  // namespace flexroute
