@@ -22,7 +22,7 @@ namespace flexroute
             case StopReason::Cancelled:
                 return "cancelled";
             case StopReason::TimeLimit:
-                return "time-limit";
+                return "time_limit";
         }
         return "unknown";
     }

@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 
+#include "flexroute/common/StopToken.h"
 #include "flexroute/planners/NominalRouter.h"
 #include "flexroute/planners/RouterSettings.h"
 #include "flexroute/planners/WorldEnvironment.h"
@@ -249,8 +250,8 @@ namespace flexroute
             case LoopStatus::NotAccepted: return "not_accepted";
             case LoopStatus::NominalOnly: return "nominal_only";
             case LoopStatus::NoRoute: return "no_route";
-            case LoopStatus::Cancelled: return "cancelled";
-            case LoopStatus::TimeLimit: return "time_limit";
+            case LoopStatus::Cancelled: return toString(StopReason::Cancelled);
+            case LoopStatus::TimeLimit: return toString(StopReason::TimeLimit);
         }
         return "unknown";
     }

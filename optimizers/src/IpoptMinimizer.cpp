@@ -36,11 +36,6 @@ namespace flexroute
             StopReason reason;
         };
 
-        Termination terminationOf(StopReason reason)
-        {
-            return reason == StopReason::Cancelled ? Termination::Cancelled : Termination::TimeLimit;
-        }
-
         /** The problem in scaled variables z = x / scale, with f, ∇f and the dense Jacobian of g by
             finite differences computed together (each perturbed point costs one f and one g call). */
         class FiniteDifferenceNlp : public Ipopt::TNLP
@@ -405,7 +400,8 @@ namespace flexroute
         if (stop != StopReason::None)
         {
             // The last iterate Ipopt accepted, with the values it was judged by (no new solve).
-            result.termination = terminationOf(stop);
+            result.termination = Termination::Stopped;
+            result.stopReason = stop;
             const Sample *iterate = nlp->lastIterate();
             result.x = problem.bounds.project(iterate ? problem.bounds.fromScaled(iterate->z) : problem.start);
             result.f = iterate ? iterate->f : kInfinity;
@@ -415,7 +411,7 @@ namespace flexroute
         result.iterations = nlp->iterations();
         if (options_.derivativeTest)
             result.derivativeTestErrors = derivativeCheckerErrors(journalText.str());
-        result.message = std::string("ipopt: ") + toString(result.termination) + " (status " +
+        result.message = "ipopt: " + terminationText(result) + " (status " +
                          std::to_string(static_cast<int>(status)) + ") after " + std::to_string(result.evaluations) +
                          " evaluations, " + std::to_string(result.iterations) + " iterations";
         if (result.derivativeTestErrors > 0)

@@ -9,18 +9,23 @@ namespace flexroute
             case Termination::Converged:
                 return "converged";
             case Termination::EvaluationBudget:
-                return "evaluation-budget";
+                return "evaluation_budget";
             case Termination::IterationLimit:
-                return "iteration-limit";
+                return "iteration_limit";
             case Termination::Infeasible:
                 return "infeasible";
-            case Termination::Cancelled:
-                return "cancelled";
-            case Termination::TimeLimit:
-                return "time-limit";
+            case Termination::Stopped:
+                return "stopped";
             case Termination::Failed:
                 break;
         }
         return "failed";
+    }
+
+    std::string terminationText(const MinimizerResult &result)
+    {
+        if (result.termination != Termination::Stopped)
+            return toString(result.termination);
+        return std::string(toString(result.termination)) + " (" + toString(result.stopReason) + ")";
     }
 }  // namespace flexroute

@@ -64,11 +64,6 @@ namespace flexroute
             StopReason reason;
         };
 
-        Termination terminationOf(StopReason reason)
-        {
-            return reason == StopReason::Cancelled ? Termination::Cancelled : Termination::TimeLimit;
-        }
-
         /** One or two simplex runs over one problem; owns the evaluation count and the best point. */
         class SimplexSearch
         {
@@ -87,7 +82,7 @@ namespace flexroute
             {
                 MinimizerResult result;
                 Termination termination = Termination::EvaluationBudget;
-                bool stopped = false;
+                StopReason stopReason = StopReason::None;
                 // The start point stands (unevaluated, +inf) if the search is stopped before its first value.
                 best_.z = problem_.bounds.toScaled(problem_.start);
                 best_.x = problem_.start;
@@ -104,17 +99,18 @@ namespace flexroute
                 }
                 catch (const StopRequested &stop)
                 {
-                    termination = terminationOf(stop.reason);
-                    stopped = true;
+                    termination = Termination::Stopped;
+                    stopReason = stop.reason;
                 }
-                if (!std::isfinite(best_.f) && !stopped)
+                if (!std::isfinite(best_.f) && stopReason == StopReason::None)
                     termination = Termination::Failed;
                 result.x = best_.x;
                 result.f = best_.f;
                 result.evaluations = evaluations_;
                 result.iterations = iterations_;
                 result.termination = termination;
-                result.message = std::string("nelder-mead: ") + toString(termination) + " after " +
+                result.stopReason = stopReason;
+                result.message = "nelder-mead: " + terminationText(result) + " after " +
                                  std::to_string(evaluations_) + " evaluations, " + std::to_string(iterations_) +
                                  " iterations" + (stalledRuns_ > 0 ? " (" + std::to_string(stalledRuns_) +
                                  " run(s) stopped on the stall rule)" : "") +

@@ -254,7 +254,7 @@ namespace flexroute
         evaluation.converged = report.converged();
         if (report.stopped())
         {
-            stopReason_ = report.status == SolveStatus::Cancelled ? StopReason::Cancelled : StopReason::TimeLimit;
+            stopReason_ = report.stopReason;
             evaluation.constraints = Eigen::VectorXd::Constant(constraintCount(), -kInfinity);
             return;
         }
@@ -393,10 +393,9 @@ namespace flexroute
                 };
             problem.stop = stop_;
             RefinementStage record{factor, minimizer.minimize(problem)};
-            if (record.minimizer.termination == Termination::Cancelled)
-                stopReason_ = StopReason::Cancelled;
-            else if (record.minimizer.termination == Termination::TimeLimit && stopReason_ == StopReason::None)
-                stopReason_ = StopReason::TimeLimit;
+            // A cancellation wins over a time limit, as in StopToken::reason.
+            if (record.minimizer.stopReason == StopReason::Cancelled || stopReason_ == StopReason::None)
+                stopReason_ = record.minimizer.stopReason;
             if (std::isfinite(record.minimizer.f))
                 x = record.minimizer.x;
             result.stages.push_back(std::move(record));

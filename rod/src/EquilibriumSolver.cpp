@@ -28,7 +28,8 @@ namespace flexroute
             const StopReason reason = stop.reason();
             if (reason == StopReason::None)
                 return false;
-            report.status = reason == StopReason::Cancelled ? SolveStatus::Cancelled : SolveStatus::TimeLimit;
+            report.status = SolveStatus::Stopped;
+            report.stopReason = reason;
             report.message = std::string(reason == StopReason::Cancelled ? "cancelled" : "time limit reached") +
                              " after " + std::to_string(iteration) + " Newton iterations";
             return true;

@@ -9,15 +9,13 @@ namespace flexroute
             case SolveStatus::Converged:
                 return "converged";
             case SolveStatus::MaxIterations:
-                return "max-iterations";
+                return "max_iterations";
             case SolveStatus::LineSearchFailed:
-                return "line-search-failed";
+                return "line_search_failed";
             case SolveStatus::ContinuationFailed:
-                return "continuation-failed";
-            case SolveStatus::Cancelled:
-                return "cancelled";
-            case SolveStatus::TimeLimit:
-                return "time-limit";
+                return "continuation_failed";
+            case SolveStatus::Stopped:
+                return "stopped";
         }
         return "unknown";
     }

@@ -145,7 +145,7 @@ namespace flexroute
         EXPECT_EQ(StopToken(nullptr, soon).until(soon + std::chrono::seconds(1)).deadline(), soon);
         EXPECT_THROW(StopToken::after(-1.0), InvalidArgument);
         EXPECT_THROW(StopToken::after(std::nan("")), InvalidArgument);
-        EXPECT_STREQ(toString(StopReason::TimeLimit), "time-limit");
+        EXPECT_STREQ(toString(StopReason::TimeLimit), "time_limit");
     }
 
     TEST(EquilibriumStopTest, RaisedFlagEndsAColdSolveBeforeItsFirstStep)
@@ -155,7 +155,8 @@ namespace flexroute
         std::atomic<bool> flag{true};
         EquilibriumSolver solver;
         const SolveReport report = solver.solve(rod, StopToken(&flag));
-        EXPECT_EQ(report.status, SolveStatus::Cancelled) << report.message;
+        EXPECT_EQ(report.status, SolveStatus::Stopped) << report.message;
+        EXPECT_EQ(report.stopReason, StopReason::Cancelled);
         EXPECT_TRUE(report.stopped());
         EXPECT_FALSE(report.converged());
         EXPECT_EQ(report.iterations, 0);
@@ -172,7 +173,8 @@ namespace flexroute
         EquilibriumSolver solver;  // coldFallback is on
         ASSERT_TRUE(solver.options().coldFallback);
         const SolveReport report = solver.solveWarm(rod, StopToken(nullptr, Clock::now()));
-        EXPECT_EQ(report.status, SolveStatus::TimeLimit) << report.message;
+        EXPECT_EQ(report.status, SolveStatus::Stopped) << report.message;
+        EXPECT_EQ(report.stopReason, StopReason::TimeLimit);
         EXPECT_EQ(report.iterations, 0);
         EXPECT_NE(report.message.find("time limit"), std::string::npos) << report.message;
     }
@@ -199,7 +201,8 @@ namespace flexroute
         CosseratRod rod(straight(kElements), test::hose(kRadius), true);
         rod.setContactField(&trigger);
         const SolveReport stopped = solver.solve(rod, StopToken(&flag));
-        EXPECT_EQ(stopped.status, SolveStatus::Cancelled) << stopped.message;
+        EXPECT_EQ(stopped.status, SolveStatus::Stopped) << stopped.message;
+        EXPECT_EQ(stopped.stopReason, StopReason::Cancelled);
         EXPECT_LE(trigger.queries(), total / 2 + 2 * nodes);
         EXPECT_LT(stopped.iterations, full.iterations);
         EXPECT_TRUE(std::isfinite(stopped.residual));
@@ -218,7 +221,8 @@ namespace flexroute
         const Clock::time_point start = Clock::now();
         const SolveReport report = solver.solve(rod, StopToken(nullptr, start + std::chrono::milliseconds(50)));
         const double elapsed = secondsSince(start);
-        EXPECT_EQ(report.status, SolveStatus::TimeLimit) << report.message;
+        EXPECT_EQ(report.status, SolveStatus::Stopped) << report.message;
+        EXPECT_EQ(report.stopReason, StopReason::TimeLimit);
         EXPECT_GE(elapsed, 0.05);
         EXPECT_LT(elapsed, 0.05 + 0.1) << "one evaluation is about 41 x 0.1 ms";
     }
@@ -243,7 +247,8 @@ namespace flexroute
         problem.stop = StopToken(&flag);
         NelderMead minimizer;
         const MinimizerResult result = minimizer.minimize(problem);
-        EXPECT_EQ(result.termination, Termination::Cancelled) << result.message;
+        EXPECT_EQ(result.termination, Termination::Stopped) << result.message;
+        EXPECT_EQ(result.stopReason, StopReason::Cancelled);
         EXPECT_EQ(result.evaluations, 25);
         ASSERT_EQ(values.size(), 25u);
         std::size_t best = 0;
@@ -264,7 +269,8 @@ namespace flexroute
         problem.objective = [&](const Eigen::VectorXd &x) { return ++calls, x.squaredNorm(); };
         problem.stop = StopToken(nullptr, Clock::now());
         const MinimizerResult result = NelderMead().minimize(problem);
-        EXPECT_EQ(result.termination, Termination::TimeLimit);
+        EXPECT_EQ(result.termination, Termination::Stopped);
+        EXPECT_EQ(result.stopReason, StopReason::TimeLimit);
         EXPECT_EQ(calls, 0);
         EXPECT_EQ(result.evaluations, 0);
         EXPECT_TRUE(result.x == problem.start);
@@ -305,7 +311,8 @@ namespace flexroute
         ASSERT_GT(unstoppedCalls, trigger);
 
         const MinimizerResult result = IpoptMinimizer().minimize(problem);
-        EXPECT_EQ(result.termination, Termination::Cancelled) << result.message;
+        EXPECT_EQ(result.termination, Termination::Stopped) << result.message;
+        EXPECT_EQ(result.stopReason, StopReason::Cancelled);
         EXPECT_EQ(calls, trigger) << "no evaluation after the one that raised the flag";
         // The last accepted iterate: a finished evaluation, no worse than the start.
         ASSERT_TRUE(std::isfinite(result.f));
@@ -324,7 +331,8 @@ namespace flexroute
         problem.objective = [&](const Eigen::VectorXd &x) { return ++calls, x.squaredNorm(); };
         problem.stop = StopToken(nullptr, Clock::now());
         const MinimizerResult result = IpoptMinimizer().minimize(problem);
-        EXPECT_EQ(result.termination, Termination::TimeLimit) << result.message;
+        EXPECT_EQ(result.termination, Termination::Stopped) << result.message;
+        EXPECT_EQ(result.stopReason, StopReason::TimeLimit);
         EXPECT_EQ(calls, 0);
         EXPECT_TRUE(result.x == problem.start);
         EXPECT_EQ(result.f, kInfinity);
@@ -358,7 +366,8 @@ namespace flexroute
         EXPECT_EQ(result.stopReason, StopReason::Cancelled);
         EXPECT_LE(trigger.queries(), total * 3 / 4 + 2 * (kElements + 1)) << "no solve after the stopped one";
         ASSERT_EQ(result.stages.size(), 1u);
-        EXPECT_EQ(result.stages[0].minimizer.termination, Termination::Cancelled);
+        EXPECT_EQ(result.stages[0].minimizer.termination, Termination::Stopped);
+        EXPECT_EQ(result.stages[0].minimizer.stopReason, StopReason::Cancelled);
         EXPECT_LT(result.evaluations, full.evaluations);
         // q* is the optimiser's best vertex (the same feasibility-first ranking), a converged
         // configuration at full gravity that is no worse than q, and the rod is left in it.
@@ -391,7 +400,8 @@ namespace flexroute
         EXPECT_LT(elapsed, 0.4 + 0.15);
         ASSERT_FALSE(result.stages.empty());
         EXPECT_LT(result.stages.size(), 3u);
-        EXPECT_EQ(result.stages.back().minimizer.termination, Termination::TimeLimit);
+        EXPECT_EQ(result.stages.back().minimizer.termination, Termination::Stopped);
+        EXPECT_EQ(result.stages.back().minimizer.stopReason, StopReason::TimeLimit);
         ASSERT_TRUE(result.before.converged);
         EXPECT_TRUE(result.after.x == result.before.x);
         EXPECT_EQ(result.after.minClearance, result.before.minClearance);

@@ -6,7 +6,10 @@
 
 namespace flexroute
 {
-    /** \brief Why a long computation was asked to stop early. */
+    /** \brief Why a long computation was asked to stop early: the one vocabulary of early stops. The
+        outcome of every stoppable computation carries it (SolveReport::stopReason,
+        MinimizerResult::stopReason, RefinementResult::stopReason); LoopStatus spells its Cancelled
+        and TimeLimit with toString(StopReason). */
     enum class StopReason
     {
         None,       ///< keep going
@@ -14,7 +17,7 @@ namespace flexroute
         TimeLimit   ///< the deadline passed
     };
 
-    /** \brief "none", "cancelled" or "time-limit". */
+    /** \brief "none", "cancelled" or "time_limit" (route.json's spelling, docs/route.md). */
     const char *toString(StopReason reason);
 
     /** \brief A request to stop early that long computations poll: a caller-owned cancellation flag

@@ -11,7 +11,8 @@
 
 namespace flexroute
 {
-    /** \brief How the routing loop ended. */
+    /** \brief How the routing loop ended: route.json's `refined.status` (docs/route.md). Cancelled and
+        TimeLimit are the loop's ends by StopReason and spelled as toString(StopReason). */
     enum class LoopStatus
     {
         Accepted,       ///< the refined configuration is collision-free and within the bend limit

@@ -5,6 +5,8 @@
 
 #include <Eigen/Core>
 
+#include "flexroute/common/StopToken.h"
+
 namespace flexroute
 {
     /** \brief Why an outer optimiser stopped. */
@@ -15,12 +17,10 @@ namespace flexroute
         IterationLimit,    ///< the iteration limit ran out
         Infeasible,        ///< the constraints could not be satisfied (constrained optimisers)
         Failed,            ///< no finite objective value, or the optimiser gave up otherwise
-        Cancelled,         ///< MinimizationProblem::stop's cancellation flag was raised
-        TimeLimit          ///< MinimizationProblem::stop's deadline passed
+        Stopped            ///< MinimizationProblem::stop asked to stop (MinimizerResult::stopReason says why)
     };
 
-    /** \brief "converged", "evaluation-budget", "iteration-limit", "infeasible", "failed", "cancelled" or
-        "time-limit". */
+    /** \brief "converged", "evaluation_budget", "iteration_limit", "infeasible", "failed" or "stopped". */
     const char *toString(Termination termination);
 
     /** \brief What a Minimizer returns: the best point found and how it got there. */
@@ -32,9 +32,13 @@ namespace flexroute
         int evaluations{0};                   ///< objective evaluations (finite-difference ones included)
         int iterations{0};                    ///< optimiser iterations
         Termination termination{Termination::Failed};
+        StopReason stopReason{StopReason::None};  ///< Cancelled or TimeLimit when termination is Stopped, else None
         std::string message;                  ///< one line on how it ended
         int derivativeTestErrors{-1};         ///< Ipopt derivative checker errors; -1 when not run
     };
+
+    /** \brief toString(result.termination), with the stop reason when Stopped: "stopped (time_limit)". */
+    std::string terminationText(const MinimizerResult &result);
 }  // namespace flexroute
 
 #endif

@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "flexroute/common/StopToken.h"
 #include "flexroute/rod/RodResults.h"
 
 namespace flexroute
@@ -14,8 +15,7 @@ namespace flexroute
         MaxIterations,      ///< the iteration budget ran out
         LineSearchFailed,   ///< no acceptable step along a descent direction
         ContinuationFailed, ///< the load increment fell below its minimum
-        Cancelled,          ///< the StopToken's cancellation flag was raised
-        TimeLimit           ///< the StopToken's deadline passed
+        Stopped             ///< the StopToken asked to stop (SolveReport::stopReason says why)
     };
 
     /** \brief What an EquilibriumSolver call did. On failure the rod keeps the last converged
@@ -23,6 +23,7 @@ namespace flexroute
     struct SolveReport
     {
         SolveStatus status{SolveStatus::MaxIterations};
+        StopReason stopReason{StopReason::None};  ///< Cancelled or TimeLimit when status is Stopped, else None
         bool warmStart{false};       ///< started from the rod's state (no continuation)
         int iterations{0};           ///< Newton steps over all stages
         int stages{0};               ///< gravity-continuation stages solved
@@ -41,12 +42,11 @@ namespace flexroute
         /** \brief True when status is Converged. */
         bool converged() const { return status == SolveStatus::Converged; }
 
-        /** \brief True when the solve was stopped by its StopToken (Cancelled or TimeLimit). */
-        bool stopped() const { return status == SolveStatus::Cancelled || status == SolveStatus::TimeLimit; }
+        /** \brief True when the solve was stopped by its StopToken (status Stopped). */
+        bool stopped() const { return status == SolveStatus::Stopped; }
     };
 
-    /** \brief "converged", "max-iterations", "line-search-failed", "continuation-failed", "cancelled" or
-        "time-limit". */
+    /** \brief "converged", "max_iterations", "line_search_failed", "continuation_failed" or "stopped". */
     const char *toString(SolveStatus status);
 }  // namespace flexroute
 
