@@ -149,6 +149,7 @@ namespace flexroute
             double seconds{0.0};
             StopReason stop{StopReason::None};  ///< why the refiner stopped early (None: it finished)
             int stages{0};                      ///< gravity stages the optimiser ran (the last one maybe cut)
+            double timeLimit{0.0};              ///< [s] of the loop's refinement budget left when it started
         };
 
         /** Refines \e route within \e timeLimit seconds (> 0), stopping early when \e cancel is raised. */
@@ -174,6 +175,7 @@ namespace flexroute
                 *minimizer, RefinementWeights{weights.length, weights.clearance, weights.bend}, cancel);
 
             Refinement refinement;
+            refinement.timeLimit = timeLimit;
             refinement.stop = result.stopReason;
             refinement.stages = static_cast<int>(result.stages.size());
             if (result.stopReason == StopReason::Cancelled)
@@ -205,8 +207,8 @@ namespace flexroute
 
         /** Algorithm 2 on \e shape; revises \e weights unless the shape is acceptable (or did not converge,
             which counts as a bend violation: the configuration is not usable). */
-        FeedbackAction feedback(const RefinedShape &shape, double minBendRadius, double slack, double epsilon,
-                                LoopWeights &weights)
+        FeedbackAction reviseWeights(const RefinedShape &shape, double minBendRadius, double slack, double epsilon,
+                                     LoopWeights &weights)
         {
             if (!shape.converged || bendViolated(shape, minBendRadius, slack))
             {
@@ -240,6 +242,295 @@ namespace flexroute
                                  settings);
             return router.solve(cancel);
         }
+
+        /** What follows a pass of the loop. */
+        enum class Next
+        {
+            AnotherPass,  ///< the feedback revised the weights
+            Done          ///< the result is complete
+        };
+
+        /** One runRoutingLoop call: the passes of Fig. 2 (route, build the rod and refine, judge, feed
+            back) and the ways the loop ends. Each end step fills in the result's status and message. */
+        class RoutingLoop
+        {
+        public:
+            RoutingLoop(const Scenario &scenario, const World &world, const LoopOptions &options,
+                        const std::atomic<bool> *cancel, const LoopProgressCallback &progress)
+              : scenario_(scenario)
+              , world_(world)
+              , options_(options)
+              , cancel_(cancel)
+              , progress_(progress)
+              , start_(Clock::now())
+              , worldRef_(std::shared_ptr<const World>(), &world)
+              , blocker_(refinementBlocker(scenario, options))
+              , epsilon_(scenario.refinement ? scenario.refinement->epsilon : 0.0)
+              , budget_(scenario.refinement ? scenario.refinement->feedbackIterations : 0)
+              , minBendRadius_(scenario.component.minBendRadius)
+              , weights_{scenario.routing.weights.length, scenario.routing.weights.clearance,
+                         scenario.routing.weights.segments, options.bendWeight}
+            {
+                result_.minBendRadiusLimit = minBendRadius_;
+            }
+
+            RoutingLoopResult run()
+            {
+                for (int index = 0;; ++index)
+                {
+                    LoopIteration pass;
+                    pass.index = index;
+                    pass.weights = weights_;
+                    const Next next = runPass(pass);
+                    result_.iterations.push_back(std::move(pass));
+                    if (next == Next::Done)
+                        break;
+                    report("feedback", index);
+                }
+                result_.timings.total = secondsSince(start_);
+                report("done", static_cast<int>(result_.iterations.size()));
+                return std::move(result_);
+            }
+
+        private:
+            /** One pass of Fig. 2, recorded in \e pass: route, build the rod and refine, judge, feed back. */
+            Next runPass(LoopIteration &pass)
+            {
+                RouterResult routed = routeNominal(pass);
+                if (!routed.solved())
+                    return endWithoutRoute(std::move(routed), pass);
+                if (!blocker_.empty())
+                    return endNominalOnly(std::move(routed), pass);
+                if (cancelled(cancel_))
+                    return endCancelled("cancelled before refinement");
+                Refinement refinement = refineNominal(routed.route, pass);
+                if (refinement.stop == StopReason::Cancelled || cancelled(cancel_))
+                    return endCancelled("cancelled during refinement");
+                if (refinement.stop == StopReason::TimeLimit && !refinement.after.converged)
+                    return endWithoutEquilibrium(std::move(routed), refinement, pass);
+                preferAcceptableStart(refinement, pass);
+                recordRefinement(refinement, pass);
+                adopt(std::move(routed), refinement, pass.index);
+                if (refinement.stop == StopReason::TimeLimit)
+                    return endOutOfTime(refinement, pass);
+                return feedBack(refinement, pass);
+            }
+
+            /** Step 1: the nominal route q0 with the pass's weights. */
+            RouterResult routeNominal(LoopIteration &pass)
+            {
+                report("route", pass.index);
+                const Clock::time_point routeStart = Clock::now();
+                RouterResult routed = route(scenario_, worldRef_, weights_, options_.threads, cancel_);
+                pass.routeSeconds = secondsSince(routeStart);
+                result_.timings.route += pass.routeSeconds;
+                pass.routerStatus = routed.status;
+                if (routed.solved())
+                {
+                    pass.nominalLength = routed.route.length();
+                    pass.nominalCost = routed.cost;
+                }
+                return routed;
+            }
+
+            /** Step 2: the rod built on q0, sagging and refined within what is left of the time budget. */
+            Refinement refineNominal(const Route &nominal, const LoopIteration &pass)
+            {
+                report("refine", pass.index);
+                const double budgetLeft = options_.refineTimeLimit - result_.timings.refine;
+                return refineRoute(nominal, scenario_, world_, worldRef_, options_, pass.weights, cancel_, budgetLeft);
+            }
+
+            bool isAcceptable(const RefinedShape &shape) const
+            {
+                return acceptable(shape, minBendRadius_, options_.bendRadiusSlack);
+            }
+
+            /** Step 3a: the optimiser's own q*, and the start design q instead when only q is acceptable
+                (LoopOptions::keepAcceptableStart). */
+            void preferAcceptableStart(Refinement &refinement, LoopIteration &pass) const
+            {
+                pass.optimizerMinClearance = refinement.after.minClearance;
+                pass.objectiveBefore = refinement.before.objective;
+                pass.optimizerObjective = refinement.after.objective;
+                if (options_.keepAcceptableStart && isAcceptable(refinement.before) && !isAcceptable(refinement.after))
+                {
+                    refinement.after = refinement.before;
+                    pass.keptStart = true;
+                }
+            }
+
+            /** Step 3b: the figures of q* (and of q and q0) the pass reports. */
+            void recordRefinement(const Refinement &refinement, LoopIteration &pass)
+            {
+                result_.timings.refine += refinement.seconds;
+                pass.refineSeconds = refinement.seconds;
+                pass.evaluations = refinement.evaluations;
+                pass.innerSolves = refinement.innerSolves;
+                pass.minClearanceBefore = refinement.before.minClearance;
+                pass.minClearance = refinement.after.minClearance;
+                pass.minBendRadius = refinement.after.minBendRadius;
+                pass.contactEnergy = refinement.after.contactEnergy;
+                pass.feasible = refinement.after.feasible;
+                pass.profile = refinement.after.nodeProfile;
+                pass.nominalMinClearance = std::numeric_limits<double>::infinity();
+                for (const ProfilePoint &p : refinement.nominal)
+                    pass.nominalMinClearance = std::min(pass.nominalMinClearance, p.clearance);
+            }
+
+            /** Step 3c: the pass becomes the loop's answer (the last refined pass stands). */
+            void adopt(RouterResult routed, const Refinement &refinement, int index)
+            {
+                result_.router = std::move(routed);
+                result_.finalWeights = weights_;
+                result_.refined = true;
+                result_.optimizer = refinement.optimizer;
+                result_.before = refinement.before;
+                result_.after = refinement.after;
+                result_.nominalProfile = refinement.nominal;
+                result_.feedbackIterations = index;
+            }
+
+            /** Step 4, Algorithm 2: accept q*, or revise the weights for another pass unless a weight
+                passed its limit, the feedback budget is used up, or the loop was cancelled or is out of time. */
+            Next feedBack(const Refinement &refinement, LoopIteration &pass)
+            {
+                const LoopWeights previous = weights_;
+                pass.action = reviseWeights(refinement.after, minBendRadius_, options_.bendRadiusSlack, epsilon_, weights_);
+                pass.acceptable = pass.action == FeedbackAction::Accept;
+                if (pass.acceptable)
+                    return endAccepted(pass);
+                result_.status = LoopStatus::NotAccepted;
+                if (pastLimit(previous, weights_, options_.weightLimit))
+                    return end(std::string("feedback stopped: an incremented weight passed ") +
+                               std::to_string(options_.weightLimit) + " (" + toString(pass.action) +
+                               " update); the last refined configuration is not acceptable");
+                if (pass.index >= budget_)
+                    return end("feedback budget of " + std::to_string(budget_) +
+                               " iteration(s) used up; the last refined configuration is not acceptable");
+                if (cancelled(cancel_))
+                    return endCancelled("cancelled during feedback");
+                if (result_.timings.refine >= options_.refineTimeLimit)
+                {
+                    result_.status = LoopStatus::TimeLimit;
+                    return end("refinement time limit of " + secondsText(options_.refineTimeLimit) +
+                               " ran out after pass " + std::to_string(pass.index) +
+                               "; the last refined configuration is reported (not acceptable)");
+                }
+                return Next::AnotherPass;
+            }
+
+            Next end(std::string message)
+            {
+                result_.message = std::move(message);
+                return Next::Done;
+            }
+
+            Next endAccepted(const LoopIteration &pass)
+            {
+                result_.status = LoopStatus::Accepted;
+                std::string message = pass.index == 0 ? "refined configuration acceptable"
+                                                      : "refined configuration acceptable after " +
+                                                            std::to_string(pass.index) + " feedback iteration(s)";
+                if (pass.keptStart)
+                    message += " (the optimiser's design was in contact or too tight; the start design is kept)";
+                return end(std::move(message));
+            }
+
+            Next endCancelled(const char *message)
+            {
+                result_.status = LoopStatus::Cancelled;
+                return end(message);
+            }
+
+            /** The router found no route: a revised route that cannot be found leaves the previous pass standing. */
+            Next endWithoutRoute(RouterResult routed, LoopIteration &pass)
+            {
+                const bool keepPrevious = result_.refined && routed.status != RouterStatus::Cancelled;
+                pass.action = FeedbackAction::Stop;
+                if (routed.status == RouterStatus::Cancelled)
+                    result_.status = LoopStatus::Cancelled;
+                else if (!keepPrevious)
+                    result_.status = LoopStatus::NoRoute;
+                std::string message = std::string("router: ") + toString(routed.status) +
+                                      (routed.message.empty() ? "" : " (" + routed.message + ")") +
+                                      (keepPrevious ? " with the revised weights; the previous pass stands" : "");
+                if (!keepPrevious)
+                    result_.router = std::move(routed);
+                return end(std::move(message));
+            }
+
+            Next endNominalOnly(RouterResult routed, LoopIteration &pass)
+            {
+                pass.action = FeedbackAction::Stop;
+                result_.router = std::move(routed);
+                result_.finalWeights = weights_;
+                result_.status = LoopStatus::NominalOnly;
+                return end(blocker_);
+            }
+
+            /** "refinement time limit of ... ran out in pass N". */
+            std::string limitText(const Refinement &refinement, int index) const
+            {
+                const bool perRefinementLimit = options_.refiner.timeLimit < refinement.timeLimit;
+                return "refinement time limit of " +
+                       (perRefinementLimit ? secondsText(options_.refiner.timeLimit) + " per refinement"
+                                           : secondsText(options_.refineTimeLimit)) +
+                       " ran out in pass " + std::to_string(index);
+            }
+
+            /** Out of time before a full-gravity equilibrium (not even q) was found: nothing of this pass
+                can be reported. */
+            Next endWithoutEquilibrium(RouterResult routed, const Refinement &refinement, LoopIteration &pass)
+            {
+                result_.timings.refine += refinement.seconds;
+                pass.refineSeconds = refinement.seconds;
+                pass.action = FeedbackAction::Stop;
+                result_.status = LoopStatus::TimeLimit;
+                const std::string limit = limitText(refinement, pass.index);
+                if (result_.refined)
+                    return end(limit + " before an equilibrium at full gravity was found; the previous pass stands");
+                result_.router = std::move(routed);
+                result_.finalWeights = weights_;
+                return end(limit + " before an equilibrium at full gravity was found: nominal route only");
+            }
+
+            /** Out of time with a refined configuration: the best one found stands, judged but not fed back. */
+            Next endOutOfTime(const Refinement &refinement, LoopIteration &pass)
+            {
+                pass.acceptable = isAcceptable(refinement.after);
+                pass.action = pass.acceptable ? FeedbackAction::Accept : FeedbackAction::Stop;
+                result_.status = LoopStatus::TimeLimit;
+                const std::string where =
+                    refinement.stages > 0 ? " (gravity stage " + std::to_string(refinement.stages) + " of " +
+                                                std::to_string(options_.refiner.gravityStages) + ")"
+                                          : " (before the first gravity stage)";
+                return end(limitText(refinement, pass.index) + where +
+                           "; the best configuration found so far is reported (" +
+                           (pass.acceptable ? "acceptable" : "not acceptable") + ")");
+            }
+
+            void report(const char *phase, int index) const
+            {
+                if (progress_)
+                    progress_(LoopProgress{phase, index, weights_, secondsSince(start_)});
+            }
+
+            const Scenario &scenario_;
+            const World &world_;
+            const LoopOptions &options_;
+            const std::atomic<bool> *cancel_;
+            const LoopProgressCallback &progress_;
+            const Clock::time_point start_;
+            // Non-owning handle: the caller keeps the world alive for the duration of the call.
+            const std::shared_ptr<const World> worldRef_;
+            const std::string blocker_;  // why refinement cannot run ("" when it can)
+            const double epsilon_;       // ε of Algorithm 2
+            const int budget_;           // feedback updates allowed
+            const double minBendRadius_; // r_min
+            LoopWeights weights_;        // of the pass under way; revised by the feedback
+            RoutingLoopResult result_;
+        };
     }  // namespace
 
     const char *toString(LoopStatus status)
@@ -272,200 +563,6 @@ namespace flexroute
                                      const std::atomic<bool> *cancel, const LoopProgressCallback &progress)
     {
         options.validate();
-        const Clock::time_point start = Clock::now();
-        // Non-owning handle: the caller keeps the world alive for the duration of the call.
-        const std::shared_ptr<const World> worldRef(std::shared_ptr<const World>(), &world);
-        const std::string blocker = refinementBlocker(scenario, options);
-        const double epsilon = scenario.refinement ? scenario.refinement->epsilon : 0.0;
-        const int budget = scenario.refinement ? scenario.refinement->feedbackIterations : 0;
-
-        RoutingLoopResult result;
-        result.minBendRadiusLimit = scenario.component.minBendRadius;
-        LoopWeights weights{scenario.routing.weights.length, scenario.routing.weights.clearance,
-                            scenario.routing.weights.segments, options.bendWeight};
-        const auto report = [&](const char *phase, int iteration) {
-            if (progress)
-                progress(LoopProgress{phase, iteration, weights, secondsSince(start)});
-        };
-
-        for (int iteration = 0;; ++iteration)
-        {
-            LoopIteration record;
-            record.index = iteration;
-            record.weights = weights;
-            report("route", iteration);
-            const Clock::time_point routeStart = Clock::now();
-            RouterResult routed = route(scenario, worldRef, weights, options.threads, cancel);
-            record.routeSeconds = secondsSince(routeStart);
-            result.timings.route += record.routeSeconds;
-            record.routerStatus = routed.status;
-            if (!routed.solved())
-            {
-                // A revised route that cannot be found leaves the previous pass standing.
-                const bool keepPrevious = result.refined && routed.status != RouterStatus::Cancelled;
-                record.action = FeedbackAction::Stop;
-                result.iterations.push_back(record);
-                if (routed.status == RouterStatus::Cancelled)
-                    result.status = LoopStatus::Cancelled;
-                else if (!keepPrevious)
-                    result.status = LoopStatus::NoRoute;
-                result.message = std::string("router: ") + toString(routed.status) +
-                                 (routed.message.empty() ? "" : " (" + routed.message + ")") +
-                                 (keepPrevious ? " with the revised weights; the previous pass stands" : "");
-                if (!keepPrevious)
-                    result.router = std::move(routed);
-                break;
-            }
-            record.nominalLength = routed.route.length();
-            record.nominalCost = routed.cost;
-            if (!blocker.empty())
-            {
-                record.action = FeedbackAction::Stop;
-                result.iterations.push_back(record);
-                result.router = std::move(routed);
-                result.finalWeights = weights;
-                result.status = LoopStatus::NominalOnly;
-                result.message = blocker;
-                break;
-            }
-            if (cancelled(cancel))
-            {
-                result.iterations.push_back(record);
-                result.status = LoopStatus::Cancelled;
-                result.message = "cancelled before refinement";
-                break;
-            }
-
-            report("refine", iteration);
-            const double budgetLeft = options.refineTimeLimit - result.timings.refine;
-            Refinement refinement =
-                refineRoute(routed.route, scenario, world, worldRef, options, weights, cancel, budgetLeft);
-            if (refinement.stop == StopReason::Cancelled || cancelled(cancel))
-            {
-                result.iterations.push_back(record);
-                result.status = LoopStatus::Cancelled;
-                result.message = "cancelled during refinement";
-                break;
-            }
-            const bool outOfTime = refinement.stop == StopReason::TimeLimit;
-            const bool perRefinementLimit = options.refiner.timeLimit < budgetLeft;
-            const std::string limitText =
-                "refinement time limit of " +
-                (perRefinementLimit ? secondsText(options.refiner.timeLimit) + " per refinement"
-                                    : secondsText(options.refineTimeLimit)) +
-                " ran out in pass " + std::to_string(iteration);
-            if (outOfTime && !refinement.after.converged)
-            {
-                // No full-gravity equilibrium (not even q) was found: nothing of this pass can be reported.
-                result.timings.refine += refinement.seconds;
-                record.refineSeconds = refinement.seconds;
-                record.action = FeedbackAction::Stop;
-                result.iterations.push_back(record);
-                result.status = LoopStatus::TimeLimit;
-                if (!result.refined)
-                {
-                    result.router = std::move(routed);
-                    result.finalWeights = weights;
-                    result.message = limitText + " before an equilibrium at full gravity was found: nominal route only";
-                }
-                else
-                    result.message = limitText + " before an equilibrium at full gravity was found; the previous pass "
-                                                 "stands";
-                break;
-            }
-            const double rMin = scenario.component.minBendRadius;
-            record.optimizerMinClearance = refinement.after.minClearance;
-            record.objectiveBefore = refinement.before.objective;
-            record.optimizerObjective = refinement.after.objective;
-            if (options.keepAcceptableStart && acceptable(refinement.before, rMin, options.bendRadiusSlack) &&
-                !acceptable(refinement.after, rMin, options.bendRadiusSlack))
-            {
-                refinement.after = refinement.before;
-                record.keptStart = true;
-            }
-            result.timings.refine += refinement.seconds;
-            record.refineSeconds = refinement.seconds;
-            record.evaluations = refinement.evaluations;
-            record.innerSolves = refinement.innerSolves;
-            record.minClearanceBefore = refinement.before.minClearance;
-            record.minClearance = refinement.after.minClearance;
-            record.minBendRadius = refinement.after.minBendRadius;
-            record.contactEnergy = refinement.after.contactEnergy;
-            record.feasible = refinement.after.feasible;
-            record.profile = refinement.after.nodeProfile;
-            record.nominalMinClearance = std::numeric_limits<double>::infinity();
-            for (const ProfilePoint &p : refinement.nominal)
-                record.nominalMinClearance = std::min(record.nominalMinClearance, p.clearance);
-
-            result.router = std::move(routed);
-            result.finalWeights = weights;
-            result.refined = true;
-            result.optimizer = refinement.optimizer;
-            result.before = refinement.before;
-            result.after = refinement.after;
-            result.nominalProfile = refinement.nominal;
-            result.feedbackIterations = iteration;
-
-            if (outOfTime)
-            {
-                record.acceptable = acceptable(refinement.after, rMin, options.bendRadiusSlack);
-                record.action = record.acceptable ? FeedbackAction::Accept : FeedbackAction::Stop;
-                result.iterations.push_back(record);
-                result.status = LoopStatus::TimeLimit;
-                const std::string where =
-                    refinement.stages > 0 ? " (gravity stage " + std::to_string(refinement.stages) + " of " +
-                                                std::to_string(options.refiner.gravityStages) + ")"
-                                          : " (before the first gravity stage)";
-                result.message = limitText + where + "; the best configuration found so far is reported (" +
-                                 (record.acceptable ? "acceptable" : "not acceptable") + ")";
-                break;
-            }
-            const LoopWeights previous = weights;
-            record.action = feedback(refinement.after, rMin, options.bendRadiusSlack, epsilon, weights);
-            record.acceptable = record.action == FeedbackAction::Accept;
-            result.iterations.push_back(record);
-            if (record.acceptable)
-            {
-                result.status = LoopStatus::Accepted;
-                result.message = iteration == 0 ? "refined configuration acceptable"
-                                                : "refined configuration acceptable after " +
-                                                      std::to_string(iteration) + " feedback iteration(s)";
-                if (record.keptStart)
-                    result.message += " (the optimiser's design was in contact or too tight; the start design is kept)";
-                break;
-            }
-            result.status = LoopStatus::NotAccepted;
-            if (pastLimit(previous, weights, options.weightLimit))
-            {
-                result.message = std::string("feedback stopped: an incremented weight passed ") +
-                                 std::to_string(options.weightLimit) + " (" + toString(record.action) +
-                                 " update); the last refined configuration is not acceptable";
-                break;
-            }
-            if (iteration >= budget)
-            {
-                result.message = "feedback budget of " + std::to_string(budget) +
-                                 " iteration(s) used up; the last refined configuration is not acceptable";
-                break;
-            }
-            if (cancelled(cancel))
-            {
-                result.status = LoopStatus::Cancelled;
-                result.message = "cancelled during feedback";
-                break;
-            }
-            if (result.timings.refine >= options.refineTimeLimit)
-            {
-                result.status = LoopStatus::TimeLimit;
-                result.message = "refinement time limit of " + secondsText(options.refineTimeLimit) +
-                                 " ran out after pass " + std::to_string(iteration) +
-                                 "; the last refined configuration is reported (not acceptable)";
-                break;
-            }
-            report("feedback", iteration);
-        }
-        result.timings.total = secondsSince(start);
-        report("done", static_cast<int>(result.iterations.size()));
-        return result;
+        return RoutingLoop(scenario, world, options, cancel, progress).run();
     }
 }  // namespace flexroute
