@@ -80,6 +80,49 @@ namespace flexroute
         {
             double a, b, fa, fb;
         };
+
+        /** \throws InvalidArgument naming the first out-of-range option. */
+        void validateWorldOptions(const WorldOptions &options)
+        {
+            if (options.fieldCellSize < 0.0 || !std::isfinite(options.fieldCellSize))
+                throw InvalidArgument("WorldOptions::fieldCellSize must be >= 0, got " + formatNumber(options.fieldCellSize));
+            if (options.fieldCap < 0.0 || !std::isfinite(options.fieldCap))
+                throw InvalidArgument("WorldOptions::fieldCap must be >= 0, got " + formatNumber(options.fieldCap));
+            if (options.threads < 0)
+                throw InvalidArgument("WorldOptions::threads must be >= 0, got " + std::to_string(options.threads));
+        }
+
+        int buildThreads(const WorldOptions &options)
+        {
+            return options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
+        }
+
+        /** The obstacle of a primitive spec (null for a mesh spec). */
+        std::unique_ptr<Obstacle> primitiveObstacle(const ObstacleSpec &spec)
+        {
+            return std::visit(
+                [&](const auto &shape) -> std::unique_ptr<Obstacle> {
+                    using T = std::decay_t<decltype(shape)>;
+                    if constexpr (std::is_same_v<T, BoxSpec>)
+                        return std::make_unique<BoxObstacle>(shape, spec.keyPath);
+                    else if constexpr (std::is_same_v<T, SphereSpec>)
+                        return std::make_unique<SphereObstacle>(shape, spec.keyPath);
+                    else if constexpr (std::is_same_v<T, CylinderSpec>)
+                        return std::make_unique<CylinderObstacle>(shape, spec.keyPath);
+                    else if constexpr (std::is_same_v<T, TorusSpec>)
+                        return std::make_unique<TorusObstacle>(shape, spec.keyPath);
+                    else
+                        return nullptr;
+                },
+                spec.shape);
+        }
+
+        /** The scenario's mesh files, loaded and waiting for their distance hierarchies. */
+        struct LoadedMeshes
+        {
+            std::vector<std::size_t> obstacles;  ///< index in scenario.obstacles of each mesh
+            std::vector<TriangleMesh> meshes;
+        };
     }  // namespace
 
     struct World::Impl
@@ -293,8 +336,148 @@ namespace flexroute
             return best;
         }
 
+        LoadedMeshes createObstacles(const Scenario &scenario, int threads);
+        void buildMeshObstacles(const Scenario &scenario, LoadedMeshes &loaded, int threads);
+        std::vector<const TriangleBvh *> sortObstacles();
+        void chooseBounds(const Scenario &scenario);
+        void buildCollisionModels(const std::vector<const TriangleBvh *> &surfaces, const WorldOptions &options,
+                                  int threads);
+        void buildDistanceField(const Scenario &scenario, const std::vector<const TriangleBvh *> &surfaces,
+                                const WorldOptions &options, int threads);
         void validatePort(const Scenario &scenario, const Pose &port, const char *key) const;
     };
+
+    /** Step 1a: the primitives, and the mesh files loaded in parallel. */
+    LoadedMeshes World::Impl::createObstacles(const Scenario &scenario, int threads)
+    {
+        const auto stageStart = Clock::now();
+        obstacles.resize(scenario.obstacles.size());
+        LoadedMeshes loaded;
+        for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
+        {
+            obstacles[i] = primitiveObstacle(scenario.obstacles[i]);
+            if (!obstacles[i])
+                loaded.obstacles.push_back(i);
+        }
+        loaded.meshes.resize(loaded.obstacles.size());
+        detail::parallelJobs(loaded.obstacles.size(), threads, [&](std::size_t m) {
+            const ObstacleSpec &spec = scenario.obstacles[loaded.obstacles[m]];
+            loaded.meshes[m] = MeshLoader::load(std::get<MeshSpec>(spec.shape), spec.keyPath, scenario.sourceFile);
+        });
+        timings.meshLoad = secondsSince(stageStart);
+        return loaded;
+    }
+
+    /** Step 1b: the meshes' distance hierarchies, one mesh per thread when there are enough meshes,
+        else each mesh with all threads. Frees the loaded meshes. */
+    void World::Impl::buildMeshObstacles(const Scenario &scenario, LoadedMeshes &loaded, int threads)
+    {
+        const auto stageStart = Clock::now();
+        const bool perMesh = loaded.obstacles.size() >= static_cast<std::size_t>(threads);
+        auto buildOne = [&](std::size_t m) {
+            const ObstacleSpec &spec = scenario.obstacles[loaded.obstacles[m]];
+            obstacles[loaded.obstacles[m]] =
+                std::make_unique<MeshObstacle>(loaded.meshes[m], spec.keyPath, perMesh ? 1 : threads);
+            loaded.meshes[m] = TriangleMesh();
+        };
+        if (perMesh)
+            detail::parallelJobs(loaded.obstacles.size(), threads, buildOne);
+        else
+            for (std::size_t m = 0; m < loaded.obstacles.size(); ++m)
+                buildOne(m);
+        timings.distanceHierarchy = secondsSince(stageStart);
+    }
+
+    /** Step 1c: solids and meshes apart for the queries; returns the mesh surfaces. */
+    std::vector<const TriangleBvh *> World::Impl::sortObstacles()
+    {
+        std::vector<const TriangleBvh *> surfaces;
+        for (std::size_t i = 0; i < obstacles.size(); ++i)
+        {
+            const Obstacle *obstacle = obstacles[i].get();
+            if (obstacle->isSolid())
+            {
+                solids.push_back(obstacle);
+                solidIndex.push_back(static_cast<int>(i));
+                solidBoxes.push_back(obstacle->boundingBox());
+            }
+            else
+            {
+                const auto *mesh = static_cast<const MeshObstacle *>(obstacle);
+                meshes.push_back(mesh);
+                meshIndex.push_back(static_cast<int>(i));
+                meshBoxes.push_back(mesh->boundingBox());
+                surfaces.push_back(&mesh->bvh());
+                triangles += mesh->bvh().triangleCount();
+            }
+        }
+        return surfaces;
+    }
+
+    /** Step 2: the scenario's bounds, or the box of both ports and all obstacles padded by
+        2·min_bend_radius + radius. */
+    void World::Impl::chooseBounds(const Scenario &scenario)
+    {
+        const std::string &file = scenario.sourceFile;
+        if (scenario.bounds)
+        {
+            bounds = *scenario.bounds;
+            if (!bounds.min.allFinite() || !bounds.max.allFinite() || (bounds.min.array() >= bounds.max.array()).any())
+                throw ScenarioError(file, "bounds", "min must be finite and below max on every axis");
+            return;
+        }
+        Eigen::AlignedBox3d box(scenario.start.position);
+        box.extend(scenario.goal.position);
+        for (const auto &obstacle : obstacles)
+            box.extend(obstacle->boundingBox());
+        const double pad = 2.0 * scenario.component.minBendRadius + scenario.component.radius;
+        bounds.min = box.min().array() - pad;
+        bounds.max = box.max().array() + pad;
+        if (!bounds.min.allFinite() || !bounds.max.allFinite())
+            throw ScenarioError(file, "bounds", "the default bounds are not finite (check the ports and obstacles)");
+    }
+
+    /** Step 3: FCL models of the meshes (none for the exact capsule test). */
+    void World::Impl::buildCollisionModels(const std::vector<const TriangleBvh *> &surfaces,
+                                           const WorldOptions &options, int threads)
+    {
+        const auto stageStart = Clock::now();
+        if (!surfaces.empty() && options.meshBvh != MeshBvhType::Exact)
+        {
+            const std::size_t chunk = options.maxTrianglesPerModel > 0
+                                          ? options.maxTrianglesPerModel
+                                          : std::max<std::size_t>(20000, triangles / (4 * static_cast<std::size_t>(threads)));
+            collision = std::make_unique<detail::MeshCollisionModels>(surfaces, options.meshBvh, chunk, threads);
+        }
+        timings.collisionModels = secondsSince(stageStart);
+    }
+
+    /** Step 4: the distance field over the bounds; an automatic cell grows by 1.25 until the grid
+        fits WorldOptions::maxFieldNodes. */
+    void World::Impl::buildDistanceField(const Scenario &scenario, const std::vector<const TriangleBvh *> &surfaces,
+                                         const WorldOptions &options, int threads)
+    {
+        const auto stageStart = Clock::now();
+        const Component &component = scenario.component;
+        const Eigen::AlignedBox3d region(bounds.min, bounds.max);
+        const double tube = component.radius + std::max(0.0, component.clearance);
+        double cell = options.fieldCellSize > 0.0 ? options.fieldCellSize
+                                                  : std::min(scenario.routing.gridSpacing / 2.0, component.radius);
+        if (!std::isfinite(cell) || cell <= 0.0)
+            cell = component.radius;
+        auto capFor = [&](double h) { return options.fieldCap > 0.0 ? options.fieldCap : 4.0 * tube + 8.0 * h; };
+        auto nodesFor = [&](double h) {
+            const double pad = 2.0 * (capFor(h) + h);
+            return (std::ceil((region.sizes().x() + pad) / h) + 1) * (std::ceil((region.sizes().y() + pad) / h) + 1) *
+                   (std::ceil((region.sizes().z() + pad) / h) + 1);
+        };
+        if (options.fieldCellSize <= 0.0)
+            while (nodesFor(cell) > static_cast<double>(options.maxFieldNodes))
+                cell *= 1.25;
+        field = std::make_unique<DistanceField>(region, cell, capFor(cell), solids, surfaces, threads,
+                                                options.maxFieldNodes);
+        timings.distanceField = secondsSince(stageStart);
+    }
 
     void World::Impl::validatePort(const Scenario &scenario, const Pose &port, const char *key) const
     {
@@ -338,153 +521,30 @@ namespace flexroute
             if (progress)
                 progress(stage, fraction);
         };
-        if (options.fieldCellSize < 0.0 || !std::isfinite(options.fieldCellSize))
-            throw InvalidArgument("WorldOptions::fieldCellSize must be >= 0, got " + formatNumber(options.fieldCellSize));
-        if (options.fieldCap < 0.0 || !std::isfinite(options.fieldCap))
-            throw InvalidArgument("WorldOptions::fieldCap must be >= 0, got " + formatNumber(options.fieldCap));
-        if (options.threads < 0)
-            throw InvalidArgument("WorldOptions::threads must be >= 0, got " + std::to_string(options.threads));
-        const int threads = options.threads > 0 ? options.threads : std::max(1u, std::thread::hardware_concurrency());
-        const Component &component = scenario.component;
-        requireRadius(component.radius, "component.radius");
+        validateWorldOptions(options);
+        const int threads = buildThreads(options);
+        requireRadius(scenario.component.radius, "component.radius");
 
         std::shared_ptr<World> world(new World());
         Impl &impl = *world->impl_;
-        const std::string &file = scenario.sourceFile;
-        auto rethrow = [&](const ScenarioError &e) -> ScenarioError {
-            return ScenarioError(file, e.keyPath(), e.problem());
-        };
-
-        // 1. Primitives and mesh files.
         report("load meshes", 0.0);
-        auto stageStart = Clock::now();
-        impl.obstacles.resize(scenario.obstacles.size());
-        std::vector<std::size_t> meshSpecs;
         try
         {
-            for (std::size_t i = 0; i < scenario.obstacles.size(); ++i)
-            {
-                const ObstacleSpec &spec = scenario.obstacles[i];
-                std::visit(
-                    [&](const auto &shape) {
-                        using T = std::decay_t<decltype(shape)>;
-                        if constexpr (std::is_same_v<T, BoxSpec>)
-                            impl.obstacles[i] = std::make_unique<BoxObstacle>(shape, spec.keyPath);
-                        else if constexpr (std::is_same_v<T, SphereSpec>)
-                            impl.obstacles[i] = std::make_unique<SphereObstacle>(shape, spec.keyPath);
-                        else if constexpr (std::is_same_v<T, CylinderSpec>)
-                            impl.obstacles[i] = std::make_unique<CylinderObstacle>(shape, spec.keyPath);
-                        else if constexpr (std::is_same_v<T, TorusSpec>)
-                            impl.obstacles[i] = std::make_unique<TorusObstacle>(shape, spec.keyPath);
-                        else
-                            meshSpecs.push_back(i);
-                    },
-                    spec.shape);
-            }
-            std::vector<TriangleMesh> meshes(meshSpecs.size());
-            detail::parallelJobs(meshSpecs.size(), threads, [&](std::size_t m) {
-                const ObstacleSpec &spec = scenario.obstacles[meshSpecs[m]];
-                meshes[m] = MeshLoader::load(std::get<MeshSpec>(spec.shape), spec.keyPath, file);
-            });
-            impl.timings.meshLoad = secondsSince(stageStart);
-
+            LoadedMeshes loaded = impl.createObstacles(scenario, threads);
             report("distance hierarchy", 0.2);
-            stageStart = Clock::now();
-            const bool perMesh = meshSpecs.size() >= static_cast<std::size_t>(threads);
-            auto buildOne = [&](std::size_t m) {
-                const ObstacleSpec &spec = scenario.obstacles[meshSpecs[m]];
-                impl.obstacles[meshSpecs[m]] = std::make_unique<MeshObstacle>(meshes[m], spec.keyPath, perMesh ? 1 : threads);
-                meshes[m] = TriangleMesh();
-            };
-            if (perMesh)
-                detail::parallelJobs(meshSpecs.size(), threads, buildOne);
-            else
-                for (std::size_t m = 0; m < meshSpecs.size(); ++m)
-                    buildOne(m);
-            impl.timings.distanceHierarchy = secondsSince(stageStart);
+            impl.buildMeshObstacles(scenario, loaded, threads);
         }
         catch (const ScenarioError &e)
         {
-            throw rethrow(e);
+            // The obstacles name their key path; the error names the scenario file too.
+            throw ScenarioError(scenario.sourceFile, e.keyPath(), e.problem());
         }
-
-        std::vector<const TriangleBvh *> surfaces;
-        for (std::size_t i = 0; i < impl.obstacles.size(); ++i)
-        {
-            const Obstacle *obstacle = impl.obstacles[i].get();
-            if (obstacle->isSolid())
-            {
-                impl.solids.push_back(obstacle);
-                impl.solidIndex.push_back(static_cast<int>(i));
-                impl.solidBoxes.push_back(obstacle->boundingBox());
-            }
-            else
-            {
-                const auto *mesh = static_cast<const MeshObstacle *>(obstacle);
-                impl.meshes.push_back(mesh);
-                impl.meshIndex.push_back(static_cast<int>(i));
-                impl.meshBoxes.push_back(mesh->boundingBox());
-                surfaces.push_back(&mesh->bvh());
-                impl.triangles += mesh->bvh().triangleCount();
-            }
-        }
-
-        // 2. Routing bounds.
-        if (scenario.bounds)
-        {
-            impl.bounds = *scenario.bounds;
-            if (!impl.bounds.min.allFinite() || !impl.bounds.max.allFinite() ||
-                (impl.bounds.min.array() >= impl.bounds.max.array()).any())
-                throw ScenarioError(file, "bounds", "min must be finite and below max on every axis");
-        }
-        else
-        {
-            Eigen::AlignedBox3d box(scenario.start.position);
-            box.extend(scenario.goal.position);
-            for (const auto &obstacle : impl.obstacles)
-                box.extend(obstacle->boundingBox());
-            const double pad = 2.0 * component.minBendRadius + component.radius;
-            impl.bounds.min = box.min().array() - pad;
-            impl.bounds.max = box.max().array() + pad;
-            if (!impl.bounds.min.allFinite() || !impl.bounds.max.allFinite())
-                throw ScenarioError(file, "bounds", "the default bounds are not finite (check the ports and obstacles)");
-        }
-
-        // 3. FCL models of the meshes.
+        const std::vector<const TriangleBvh *> surfaces = impl.sortObstacles();
+        impl.chooseBounds(scenario);
         report("collision models", 0.4);
-        stageStart = Clock::now();
-        if (!surfaces.empty() && options.meshBvh != MeshBvhType::Exact)
-        {
-            const std::size_t chunk = options.maxTrianglesPerModel > 0
-                                          ? options.maxTrianglesPerModel
-                                          : std::max<std::size_t>(20000, impl.triangles / (4 * static_cast<std::size_t>(threads)));
-            impl.collision = std::make_unique<detail::MeshCollisionModels>(surfaces, options.meshBvh, chunk, threads);
-        }
-        impl.timings.collisionModels = secondsSince(stageStart);
-
-        // 4. Distance field.
+        impl.buildCollisionModels(surfaces, options, threads);
         report("distance field", 0.7);
-        stageStart = Clock::now();
-        const Eigen::AlignedBox3d region(impl.bounds.min, impl.bounds.max);
-        const double tube = component.radius + std::max(0.0, component.clearance);
-        double cell = options.fieldCellSize > 0.0 ? options.fieldCellSize
-                                                  : std::min(scenario.routing.gridSpacing / 2.0, component.radius);
-        if (!std::isfinite(cell) || cell <= 0.0)
-            cell = component.radius;
-        auto capFor = [&](double h) { return options.fieldCap > 0.0 ? options.fieldCap : 4.0 * tube + 8.0 * h; };
-        auto nodesFor = [&](double h) {
-            const double pad = 2.0 * (capFor(h) + h);
-            return (std::ceil((region.sizes().x() + pad) / h) + 1) * (std::ceil((region.sizes().y() + pad) / h) + 1) *
-                   (std::ceil((region.sizes().z() + pad) / h) + 1);
-        };
-        if (options.fieldCellSize <= 0.0)
-            while (nodesFor(cell) > static_cast<double>(options.maxFieldNodes))
-                cell *= 1.25;
-        impl.field = std::make_unique<DistanceField>(region, cell, capFor(cell), impl.solids, surfaces, threads,
-                                                     options.maxFieldNodes);
-        impl.timings.distanceField = secondsSince(stageStart);
-
-        // 5. Ports.
+        impl.buildDistanceField(scenario, surfaces, options, threads);
         impl.validatePort(scenario, scenario.start, "start.position");
         impl.validatePort(scenario, scenario.goal, "goal.position");
         impl.timings.total = secondsSince(start);
