@@ -334,11 +334,8 @@ namespace flexroute
         return initialWins ? initial : previous;
     }
 
-    RefinementResult LocalRefiner::refine(Minimizer &minimizer, const RefinementWeights &weights,
-                                          const std::atomic<bool> *cancel)
+    void LocalRefiner::reset(const RefinementWeights &weights, const std::atomic<bool> *cancel, bool constrained)
     {
-        weights.validate();
-        const auto begin = std::chrono::steady_clock::now();
         weights_ = weights;
         archive_.clear();
         archiveNext_ = 0;
@@ -346,21 +343,46 @@ namespace flexroute
         bestFull_ = Evaluation{};
         stop_ = StopToken::after(options_.timeLimit, cancel);
         stopReason_ = StopReason::None;
-        constrained_ = minimizer.supportsConstraints();
+        constrained_ = constrained;
         innerSolves_ = failedSolves_ = evaluations_ = 0;
+    }
 
-        const BoxBounds box = bounds();
+    Eigen::VectorXd LocalRefiner::startDesign() const
+    {
         Eigen::VectorXd x0(static_cast<int>(variables_.size()));
         for (std::size_t i = 0; i < variables_.size(); ++i)
             x0[static_cast<int>(i)] = variables_[i].read(rod_);
-        x0 = box.project(x0);
+        return bounds().project(x0);
+    }
 
-        RefinementResult result;
-        result.optimizer = minimizer.name();
-        // q: a cold solve (the solver ramps gravity itself) at the start design and full gravity.
-        result.before = configuration(evaluate(x0, 1.0), x0);
-
+    MinimizationProblem LocalRefiner::stageProblem(const Eigen::VectorXd &start, double gravityFactor)
+    {
+        MinimizationProblem problem;
+        problem.bounds = bounds();
+        problem.start = start;
         const bool constrained = constrained_;
+        problem.objective = [this, gravityFactor, constrained](const Eigen::VectorXd &point) {
+            ++evaluations_;
+            return objectiveValue(evaluate(point, gravityFactor), constrained);
+        };
+        if (constrained)
+        {
+            problem.constraintCount = constraintCount();
+            problem.constraints = [this, gravityFactor](const Eigen::VectorXd &point) {
+                return evaluate(point, gravityFactor).constraints;
+            };
+        }
+        else
+            problem.violation = [this, gravityFactor](const Eigen::VectorXd &point) {
+                return violationOf(evaluate(point, gravityFactor).constraints);
+            };
+        problem.stop = stop_;
+        return problem;
+    }
+
+    Eigen::VectorXd LocalRefiner::rampGravity(Minimizer &minimizer, const Eigen::VectorXd &x0,
+                                              std::vector<RefinementStage> &stages)
+    {
         Eigen::VectorXd x = x0;
         for (int stage = 1; stage <= options_.gravityStages; ++stage)
         {
@@ -371,55 +393,55 @@ namespace flexroute
             const double factor = static_cast<double>(stage) / options_.gravityStages;
             // Nelder–Mead ranks feasibility-first and needs a good vertex to start from; Ipopt copes
             // with an infeasible start itself (and restarting it from x0 measured worse on three-tori).
-            if (!constrained)
-                x = betterStart(x, x0, factor, constrained);
-            MinimizationProblem problem;
-            problem.bounds = box;
-            problem.start = x;
-            problem.objective = [this, factor, constrained](const Eigen::VectorXd &point) {
-                ++evaluations_;
-                return objectiveValue(evaluate(point, factor), constrained);
-            };
-            if (constrained)
-            {
-                problem.constraintCount = constraintCount();
-                problem.constraints = [this, factor](const Eigen::VectorXd &point) {
-                    return evaluate(point, factor).constraints;
-                };
-            }
-            else
-                problem.violation = [this, factor](const Eigen::VectorXd &point) {
-                    return violationOf(evaluate(point, factor).constraints);
-                };
-            problem.stop = stop_;
-            RefinementStage record{factor, minimizer.minimize(problem)};
+            if (!constrained_)
+                x = betterStart(x, x0, factor, constrained_);
+            RefinementStage record{factor, minimizer.minimize(stageProblem(x, factor))};
             // A cancellation wins over a time limit, as in StopToken::reason.
             if (record.minimizer.stopReason == StopReason::Cancelled || stopReason_ == StopReason::None)
                 stopReason_ = record.minimizer.stopReason;
             if (std::isfinite(record.minimizer.f))
                 x = record.minimizer.x;
-            result.stages.push_back(std::move(record));
+            stages.push_back(std::move(record));
         }
+        return x;
+    }
 
-        // Normally q(x*) at full gravity (a cache hit after the last stage); after a stop, the best
-        // full-gravity configuration seen, without another solve.
-        Evaluation stoppedAt;  // not converged unless a full-gravity solve finished
+    const LocalRefiner::Evaluation &LocalRefiner::optimumAtFullGravity(Eigen::VectorXd &x, const Eigen::VectorXd &x0)
+    {
         if (stopReason_ == StopReason::None)
             evaluate(x, 1.0);
-        if (stopReason_ != StopReason::None)
-        {
-            if (bestFull_.converged)
-                stoppedAt = bestFull_;
-            x = bestFull_.converged ? bestFull_.x : x0;
-        }
-        const Evaluation &optimum = stopReason_ == StopReason::None ? last_ : stoppedAt;
-        result.after = configuration(optimum, x);
-        result.stopReason = stopReason_;
-        // Leave the rod in q(x*): the last solve may have been at another point (cache hit).
+        if (stopReason_ == StopReason::None)
+            return last_;
+        x = bestFull_.converged ? bestFull_.x : x0;
+        return bestFull_;  // not converged (Evaluation{}) when no full-gravity solve finished
+    }
+
+    void LocalRefiner::leaveRodIn(const Eigen::VectorXd &x, const Evaluation &optimum)
+    {
         applyDesign(x);
         rod_.setGravity(fullGravity_);
         if (optimum.converged)
             rod_.setState(optimum.state);
+    }
+
+    RefinementResult LocalRefiner::refine(Minimizer &minimizer, const RefinementWeights &weights,
+                                          const std::atomic<bool> *cancel)
+    {
+        weights.validate();
+        const auto begin = std::chrono::steady_clock::now();
+        reset(weights, cancel, minimizer.supportsConstraints());
+        const Eigen::VectorXd x0 = startDesign();
+
+        RefinementResult result;
+        result.optimizer = minimizer.name();
+        // q: a cold solve (the solver ramps gravity itself) at the start design and full gravity.
+        result.before = configuration(evaluate(x0, 1.0), x0);
+        Eigen::VectorXd x = rampGravity(minimizer, x0, result.stages);
+        const Evaluation &optimum = optimumAtFullGravity(x, x0);
+        result.after = configuration(optimum, x);
+        result.stopReason = stopReason_;
+        // Leave the rod in q(x*): the last solve may have been at another point (cache hit).
+        leaveRodIn(x, optimum);
         result.evaluations = evaluations_;
         result.innerSolves = innerSolves_;
         result.failedSolves = failedSolves_;

@@ -151,6 +151,18 @@ namespace flexroute
             Eigen::VectorXd constraints;
         };
 
+        /** Steps of refine(): clear the state of the previous call; the start design x0 (projected into
+            the box); the optimiser once per gravity stage; q(x*) at full gravity (after a stop the best
+            full-gravity configuration seen, without another solve; \e x becomes its design); the rod
+            left in it. */
+        void reset(const RefinementWeights &weights, const std::atomic<bool> *cancel, bool constrained);
+        Eigen::VectorXd startDesign() const;
+        Eigen::VectorXd rampGravity(Minimizer &minimizer, const Eigen::VectorXd &x0,
+                                    std::vector<RefinementStage> &stages);
+        MinimizationProblem stageProblem(const Eigen::VectorXd &start, double gravityFactor);
+        const Evaluation &optimumAtFullGravity(Eigen::VectorXd &x, const Eigen::VectorXd &x0);
+        void leaveRodIn(const Eigen::VectorXd &x, const Evaluation &optimum);
+
         const Evaluation &evaluate(const Eigen::VectorXd &x, double gravityFactor);
         void keepIfBest(const Evaluation &evaluation);
         bool betterAtFullGravity(const Evaluation &a, const Evaluation &b) const;
