@@ -193,6 +193,22 @@ namespace flexroute
             return std::isfinite(point.g1) && std::isfinite(point.g2);
         }
 
+        /** Where a step along a search line lands. */
+        enum class Slope
+        {
+            Infeasible,  ///< reducedEvaluate fails (no legs, too short a middle straight, no finite gradient)
+            Descending,  ///< feasible, the directional derivative < 0
+            Ascending    ///< feasible, the directional derivative >= 0
+        };
+
+        /** The bracket end that moved last (Illinois halves the other end's value when one end moves twice). */
+        enum class BracketEnd
+        {
+            None,
+            Left,
+            Right
+        };
+
         /** Minimises the reduced objective along the direction (u1, u2) through \e current, keeping
             e >= 0: brackets the point where it stops descending (a zero of the directional derivative or
             the edge of the feasible set), then closes the bracket by regula falsi (Illinois) on the
@@ -221,7 +237,6 @@ namespace flexroute
             ReducedPoint best = current;
             ReducedPoint probe;
             double derivative = kNaN, margin = kNaN;
-            // 0: infeasible, 1: descending, 2: ascending.
             auto classify = [&](double step) {
                 const double e1 = step == stepMax && u1 < 0.0 && origin.e1 / -u1 == stepMax
                                       ? 0.0
@@ -232,11 +247,11 @@ namespace flexroute
                 const bool ok = reducedEvaluate(p, r1, r2, e1, e2, probe, &best.state);
                 margin = probe.margin;
                 if (!ok)
-                    return 0;
+                    return Slope::Infeasible;
                 if (probe.value < best.value)
                     best = probe;
                 derivative = probe.g1 * u1 + probe.g2 * u2;
-                return derivative < 0.0 ? 1 : 2;
+                return derivative < 0.0 ? Slope::Descending : Slope::Ascending;
             };
             double left = 0.0, right = kInfinity;
             double gLeft = slope0, gRight = kNaN;
@@ -245,8 +260,8 @@ namespace flexroute
             for (int expand = 0; expand < 40; ++expand)
             {
                 const double x = std::min(left + step, stepMax);
-                const int kind = classify(x);
-                if (kind == 1)
+                const Slope slope = classify(x);
+                if (slope == Slope::Descending)
                 {
                     left = x;
                     gLeft = derivative;
@@ -257,7 +272,7 @@ namespace flexroute
                     continue;
                 }
                 right = x;
-                gRight = kind == 2 ? derivative : kNaN;
+                gRight = slope == Slope::Ascending ? derivative : kNaN;
                 mRight = margin;
                 break;
             }
@@ -266,7 +281,7 @@ namespace flexroute
                 current = best;
                 return;
             }
-            int retained = 0;  // Illinois: +1 when the left end moved last, -1 the right
+            BracketEnd movedLast = BracketEnd::None;
             for (int iteration = 0; iteration < 80 && right - left > 1e-9 * p.scale; ++iteration)
             {
                 const double width = right - left;
@@ -276,34 +291,34 @@ namespace flexroute
                 else if (std::isfinite(mRight) && mLeft >= 0.0 && mRight < 0.0)
                     x = left + width * mLeft / (mLeft - mRight);  // the edge: zero of the smooth margin
                 x = std::clamp(x, left + 1e-3 * width, right - 1e-3 * width);
-                const int kind = classify(x);
-                if (kind == 2 && std::abs(derivative) < 1e-12)
+                const Slope slope = classify(x);
+                if (slope == Slope::Ascending && std::abs(derivative) < 1e-12)
                     break;
-                if (kind != 0 && !std::isfinite(gRight) && std::abs(margin) < 1e-11 * p.scale)
+                if (slope != Slope::Infeasible && !std::isfinite(gRight) && std::abs(margin) < 1e-11 * p.scale)
                     break;  // on the edge of the feasible set, to round-off
-                if (kind == 1)
+                if (slope == Slope::Descending)
                 {
                     left = x;
                     gLeft = derivative;
                     mLeft = margin;
-                    if (retained == 1)
+                    if (movedLast == BracketEnd::Left)
                     {
                         gRight *= 0.5;
                         mRight *= 0.5;
                     }
-                    retained = 1;
+                    movedLast = BracketEnd::Left;
                 }
                 else
                 {
                     right = x;
-                    gRight = kind == 2 ? derivative : kNaN;
+                    gRight = slope == Slope::Ascending ? derivative : kNaN;
                     mRight = margin;
-                    if (retained == -1)
+                    if (movedLast == BracketEnd::Right)
                     {
                         gLeft *= 0.5;
                         mLeft *= 0.5;
                     }
-                    retained = -1;
+                    movedLast = BracketEnd::Right;
                 }
             }
             current = best;
@@ -334,6 +349,14 @@ namespace flexroute
             }
         }
 
+        /** How a ray in (e1, e2) is grown: Newton warm-started from the previous root (stays on the
+            minimal-leg root's branch), or solved from below at every step (the small-angle branch). */
+        enum class RayGrowth
+        {
+            Continuation,
+            FromBelow
+        };
+
         /** The shortest two-bend polyline for radii r1, r2 found, or an invalid state. Starts from the
             minimal legs; when they fail (e.g. the goal behind the start) each of three rays in (e1, e2) —
             both legs, the first, the second — is grown until feasible, and the best descent is kept
@@ -355,7 +378,12 @@ namespace flexroute
             const double rays[3][2] = {{1.0, 1.0}, {1.0, 0.0}, {0.0, 1.0}};
             std::array<ReducedPoint, 3> starts;
             int found = 0;
-            for (int mode = minimalSolved ? 0 : 1; mode < 2 && found == 0; ++mode)
+            for (const RayGrowth growth : {RayGrowth::Continuation, RayGrowth::FromBelow})
+            {
+                if (found > 0)
+                    break;
+                if (growth == RayGrowth::Continuation && !minimalSolved)
+                    continue;  // no root to continue from
                 for (const auto &ray : rays)
                 {
                     ReducedPoint candidate;
@@ -364,15 +392,17 @@ namespace flexroute
                     for (int grow = 0; grow < 32 && !feasible; ++grow)
                     {
                         const double e = base * std::ldexp(1.0, grow);
-                        const TwoBendState *guess = mode == 0 && previous.valid ? &previous : nullptr;
+                        const TwoBendState *guess =
+                            growth == RayGrowth::Continuation && previous.valid ? &previous : nullptr;
                         feasible = reducedEvaluate(p, r1, r2, e * ray[0], e * ray[1], candidate, guess);
                         previous = candidate.state;
-                        if (mode == 0 && !previous.valid)
+                        if (growth == RayGrowth::Continuation && !previous.valid)
                             break;  // the branch ended
                     }
                     if (feasible)
                         starts[static_cast<std::size_t>(found++)] = candidate;
                 }
+            }
             // Descend from the two best starts (ordered by length; ties keep the ray order).
             std::stable_sort(starts.begin(), starts.begin() + found,
                              [](const ReducedPoint &x, const ReducedPoint &y) { return x.value < y.value; });
