@@ -176,25 +176,44 @@ namespace
         state.counters["field_cell_mm"] = world->fieldCellSize();
     }
 
-    /** Fig. 7(a)'s priorities: 0 length {1, 0, 0}, 1 clearance {w_L small, w_phi large}, 2 segments {1, 0, w_N large}. */
-    RoutingWeights priority(int which)
+    /** Fig. 7(a)'s priorities (the benchmark argument "priority"). */
+    enum class Priority
+    {
+        Length,     ///< {1, 0, 0}
+        Clearance,  ///< {w_L small, w_phi large}
+        Segments    ///< {1, 0, w_N large}
+    };
+
+    RoutingWeights weightsOf(Priority priority)
     {
         RoutingWeights w;
-        if (which == 1)
+        if (priority == Priority::Clearance)
         {
             w.length = 0.01;
             w.clearance = 1.0;
         }
-        else if (which == 2)
+        else if (priority == Priority::Segments)
             w.segments = 1000.0;
         return w;
+    }
+
+    const char *priorityName(Priority priority)
+    {
+        switch (priority)
+        {
+            case Priority::Length: return "length";
+            case Priority::Clearance: return "clearance";
+            case Priority::Segments: return "segments";
+        }
+        return "unknown";
     }
 
     void EngineBayRoute(benchmark::State &state)
     {
         const Prepared &p = engineBay();
         RouterSettings settings = RouterSettings::fromScenario(p.scenario);
-        settings.weights = priority(static_cast<int>(state.range(0)));
+        const auto priority = static_cast<Priority>(state.range(0));
+        settings.weights = weightsOf(priority);
         settings.lazyEdgeTests = state.range(2) != 0;
         settings.timeLimit = 120.0;
         RoutingEnvironment environment = makeWorldEnvironment(p.world, p.scenario.component);
@@ -229,7 +248,7 @@ namespace
         state.counters["sweep_tube_tests"] = static_cast<double>(result.stats.sweepEdgesChecked);
         state.counters["sweep_optimum"] = result.stats.sweepOptimum;
         state.counters["cost"] = result.cost;
-        state.SetLabel(std::string(state.range(0) == 0 ? "length" : state.range(0) == 1 ? "clearance" : "segments") +
+        state.SetLabel(std::string(priorityName(priority)) +
                        (fieldOnly ? " field" : " exact") + (settings.lazyEdgeTests ? " lazy" : " eager"));
     }
 
@@ -240,14 +259,14 @@ namespace
             ->UseRealTime()
             ->Iterations(3);
         // As shipped (exact distances, lazy edge tests), then each of the two changed back alone.
-        for (int which : {0, 1, 2})
+        for (const Priority priority : {Priority::Length, Priority::Clearance, Priority::Segments})
             for (const auto &[exact, lazy] : {std::pair{1, 1}, std::pair{1, 0}, std::pair{0, 1}})
                 benchmark::RegisterBenchmark("EngineBayRoute", EngineBayRoute)
-                    ->Args({which, exact, lazy})
+                    ->Args({static_cast<int>(priority), exact, lazy})
                     ->ArgNames({"priority", "exact", "lazy"})
                     ->Unit(benchmark::kMillisecond)
                     ->UseRealTime()
-                    ->Iterations(which == 1 ? 1 : 3);
+                    ->Iterations(priority == Priority::Clearance ? 1 : 3);
         const std::pair<SearchStrategy, bool> table[] = {
             {SearchStrategy::Dijkstra, false},   {SearchStrategy::Dijkstra, true},   {SearchStrategy::BiDijkstra, false},
             {SearchStrategy::BiDijkstra, true},  {SearchStrategy::AStarEuclid, false}, {SearchStrategy::AStarEuclid, true},
