@@ -14,6 +14,8 @@
 #include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
 
+#include "StopRequested.h"
+
 namespace flexroute
 {
     namespace
@@ -27,13 +29,6 @@ namespace flexroute
             double f{kInfinity};
             Eigen::VectorXd g;
             bool finite() const { return std::isfinite(f) && g.allFinite(); }
-        };
-
-        /** Thrown out of Ipopt (RethrowNonIpoptException) when MinimizationProblem::stop asks to stop
-            during an evaluation. */
-        struct StopRequested
-        {
-            StopReason reason;
         };
 
         /** The problem in scaled variables z = x / scale, with f, ∇f and the dense Jacobian of g by
@@ -64,7 +59,7 @@ namespace flexroute
             /** f and g at the scaled point \e z (projected into the box); counts one evaluation. */
             Sample sample(const Eigen::VectorXd &z)
             {
-                throwIfStopRequested();
+                detail::throwIfStopRequested(problem_.stop);
                 Sample s;
                 s.z = z;
                 const Eigen::VectorXd x = problem_.bounds.project(problem_.bounds.fromScaled(z));
@@ -72,7 +67,7 @@ namespace flexroute
                 s.f = std::isfinite(f) ? f : kInfinity;
                 s.g = m_ > 0 ? problem_.constraints(x) : Eigen::VectorXd();
                 ++evaluations_;
-                throwIfStopRequested();  // the evaluation may have been cut short: discard it
+                detail::throwIfStopRequested(problem_.stop);  // the evaluation may have been cut short: discard it
                 if (s.g.size() != m_)
                     throw InvalidArgument("IpoptMinimizer: constraint function returned " +
                                           std::to_string(s.g.size()) + " values, expected " + std::to_string(m_));
@@ -188,13 +183,6 @@ namespace flexroute
             }
 
         private:
-            void throwIfStopRequested() const
-            {
-                const StopReason reason = problem_.stop.reason();
-                if (reason != StopReason::None)
-                    throw StopRequested{reason};
-            }
-
             const Sample &at(const Ipopt::Number *x) { return point(Eigen::Map<const Eigen::VectorXd>(x, n_)); }
 
             /** Central differences with step h in scaled variables; one-sided next to a bound or when a
@@ -393,7 +381,7 @@ namespace flexroute
                     result.termination = Termination::Failed;
             }
         }
-        catch (const StopRequested &request)
+        catch (const detail::StopRequested &request)
         {
             stop = request.reason;
         }

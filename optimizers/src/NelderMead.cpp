@@ -9,6 +9,8 @@
 #include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
 
+#include "StopRequested.h"
+
 namespace flexroute
 {
     namespace
@@ -58,12 +60,6 @@ namespace flexroute
         {
         };
 
-        /** Thrown out of the search when MinimizationProblem::stop asks to stop. */
-        struct StopRequested
-        {
-            StopReason reason;
-        };
-
         /** One or two simplex runs over one problem; owns the evaluation count and the best point. */
         class SimplexSearch
         {
@@ -97,7 +93,7 @@ namespace flexroute
                 {
                     termination = Termination::EvaluationBudget;
                 }
-                catch (const StopRequested &stop)
+                catch (const detail::StopRequested &stop)
                 {
                     termination = Termination::Stopped;
                     stopReason = stop.reason;
@@ -123,26 +119,19 @@ namespace flexroute
             {
                 if (evaluations_ >= options_.maxEvaluations)
                     throw BudgetExhausted{};
-                throwIfStopRequested();
+                detail::throwIfStopRequested(problem_.stop);
                 Vertex v;
                 v.z = z.cwiseMax(zLower_).cwiseMin(zUpper_);
                 v.x = problem_.bounds.project(problem_.bounds.fromScaled(v.z));
                 const double f = problem_.objective(v.x);
                 ++evaluations_;
-                throwIfStopRequested();  // the evaluation may have been cut short: discard it
+                detail::throwIfStopRequested(problem_.stop);  // the evaluation may have been cut short: discard it
                 v.f = std::isfinite(f) ? f : kInfinity;  // failed evaluations (inf, NaN) are +inf
                 const double violation = problem_.violation ? problem_.violation(v.x) : 0.0;
                 v.violation = std::isfinite(v.f) && violation >= 0.0 && std::isfinite(violation) ? violation : kInfinity;
                 if (better(v, best_))
                     best_ = v;
                 return v;
-            }
-
-            void throwIfStopRequested() const
-            {
-                const StopReason reason = problem_.stop.reason();
-                if (reason != StopReason::None)
-                    throw StopRequested{reason};
             }
 
             std::vector<Vertex> initialSimplex(const Vertex &start)
