@@ -396,7 +396,8 @@ namespace flexroute
             Next feedBack(const Refinement &refinement, LoopIteration &pass)
             {
                 const LoopWeights previous = weights_;
-                pass.action = reviseWeights(refinement.after, minBendRadius_, options_.bendRadiusSlack, epsilon_, weights_);
+                pass.action =
+                    reviseWeights(refinement.after, minBendRadius_, options_.bendRadiusSlack, epsilon_, weights_);
                 pass.acceptable = pass.action == FeedbackAction::Accept;
                 if (pass.acceptable)
                     return endAccepted(pass);
