@@ -9,6 +9,8 @@
 #include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
 
+#include "StopRequested.h"
+
 namespace flexroute
 {
     namespace
@@ -58,17 +60,6 @@ namespace flexroute
         {
         };
 
-        /** Thrown out of the search when MinimizationProblem::stop asks to stop. */
-        struct StopRequested
-        {
-            StopReason reason;
-        };
-
-        Termination terminationOf(StopReason reason)
-        {
-            return reason == StopReason::Cancelled ? Termination::Cancelled : Termination::TimeLimit;
-        }
-
         /** One or two simplex runs over one problem; owns the evaluation count and the best point. */
         class SimplexSearch
         {
@@ -87,7 +78,7 @@ namespace flexroute
             {
                 MinimizerResult result;
                 Termination termination = Termination::EvaluationBudget;
-                bool stopped = false;
+                StopReason stopReason = StopReason::None;
                 // The start point stands (unevaluated, +inf) if the search is stopped before its first value.
                 best_.z = problem_.bounds.toScaled(problem_.start);
                 best_.x = problem_.start;
@@ -102,19 +93,20 @@ namespace flexroute
                 {
                     termination = Termination::EvaluationBudget;
                 }
-                catch (const StopRequested &stop)
+                catch (const detail::StopRequested &stop)
                 {
-                    termination = terminationOf(stop.reason);
-                    stopped = true;
+                    termination = Termination::Stopped;
+                    stopReason = stop.reason;
                 }
-                if (!std::isfinite(best_.f) && !stopped)
+                if (!std::isfinite(best_.f) && stopReason == StopReason::None)
                     termination = Termination::Failed;
                 result.x = best_.x;
                 result.f = best_.f;
                 result.evaluations = evaluations_;
                 result.iterations = iterations_;
                 result.termination = termination;
-                result.message = std::string("nelder-mead: ") + toString(termination) + " after " +
+                result.stopReason = stopReason;
+                result.message = "nelder-mead: " + terminationText(result) + " after " +
                                  std::to_string(evaluations_) + " evaluations, " + std::to_string(iterations_) +
                                  " iterations" + (stalledRuns_ > 0 ? " (" + std::to_string(stalledRuns_) +
                                  " run(s) stopped on the stall rule)" : "") +
@@ -127,26 +119,19 @@ namespace flexroute
             {
                 if (evaluations_ >= options_.maxEvaluations)
                     throw BudgetExhausted{};
-                throwIfStopRequested();
+                detail::throwIfStopRequested(problem_.stop);
                 Vertex v;
                 v.z = z.cwiseMax(zLower_).cwiseMin(zUpper_);
                 v.x = problem_.bounds.project(problem_.bounds.fromScaled(v.z));
                 const double f = problem_.objective(v.x);
                 ++evaluations_;
-                throwIfStopRequested();  // the evaluation may have been cut short: discard it
+                detail::throwIfStopRequested(problem_.stop);  // the evaluation may have been cut short: discard it
                 v.f = std::isfinite(f) ? f : kInfinity;  // failed evaluations (inf, NaN) are +inf
                 const double violation = problem_.violation ? problem_.violation(v.x) : 0.0;
                 v.violation = std::isfinite(v.f) && violation >= 0.0 && std::isfinite(violation) ? violation : kInfinity;
                 if (better(v, best_))
                     best_ = v;
                 return v;
-            }
-
-            void throwIfStopRequested() const
-            {
-                const StopReason reason = problem_.stop.reason();
-                if (reason != StopReason::None)
-                    throw StopRequested{reason};
             }
 
             std::vector<Vertex> initialSimplex(const Vertex &start)
