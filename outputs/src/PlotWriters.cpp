@@ -61,26 +61,26 @@ namespace flexroute
         }
     }  // namespace
 
-    std::string clearanceCsv(const std::vector<Configuration> &configurations)
+    std::string clearanceCsv(const std::vector<SampledConfiguration> &configurations)
     {
         std::ostringstream out;
         out << "# flexroute clearance along the centre-line: clearance = distance from the component surface to "
                "the nearest obstacle [mm] (negative = penetration); s, x, y, z in mm\n";
         out << "config,s,x,y,z,clearance\n";
-        for (const Configuration &configuration : configurations)
-            for (const CentrelineSample &sample : configuration.samples)
+        for (const SampledConfiguration &configuration : configurations)
+            for (const ConfigurationSample &sample : configuration.samples)
                 out << configuration.name << ',' << fixed(sample.s) << ',' << fixed(sample.position.x()) << ','
                     << fixed(sample.position.y()) << ',' << fixed(sample.position.z()) << ',' << fixed(sample.clearance)
                     << '\n';
         return out.str();
     }
 
-    std::string clearanceSvg(const std::vector<Configuration> &configurations, std::optional<double> requiredClearance)
+    std::string clearanceSvg(const std::vector<SampledConfiguration> &configurations, std::optional<double> requiredClearance)
     {
         double sMax = 0.0, cLo = 0.0, cHi = 0.0;
         bool any = false;
-        for (const Configuration &configuration : configurations)
-            for (const CentrelineSample &sample : configuration.samples)
+        for (const SampledConfiguration &configuration : configurations)
+            for (const ConfigurationSample &sample : configuration.samples)
             {
                 any = true;
                 sMax = std::max(sMax, sample.s);
@@ -143,12 +143,12 @@ namespace flexroute
         }
         for (std::size_t c = 0; c < configurations.size(); ++c)
         {
-            const Configuration &configuration = configurations[c];
+            const SampledConfiguration &configuration = configurations[c];
             out << "<polyline class=\"curve\" id=\"curve-" << detail::escapeXml(configuration.name) << "\" fill=\"none\" stroke=\""
                 << kColours[c % 4] << "\" stroke-width=\"1.8\" points=\"";
             for (std::size_t i = 0; i < configuration.samples.size(); ++i)
             {
-                const CentrelineSample &sample = configuration.samples[i];
+                const ConfigurationSample &sample = configuration.samples[i];
                 const double value = std::isfinite(sample.clearance) ? sample.clearance : (sample.clearance > 0 ? y.hi : y.lo);
                 out << (i ? " " : "") << fixed(x.map(sample.s, x0, x1), 2) << ',' << fixed(y.map(value, y0, y1), 2);
             }
@@ -168,10 +168,10 @@ namespace flexroute
         return out.str();
     }
 
-    std::string routeVtp(const std::vector<Configuration> &configurations)
+    std::string routeVtp(const std::vector<SampledConfiguration> &configurations)
     {
         std::size_t points = 0;
-        for (const Configuration &configuration : configurations)
+        for (const SampledConfiguration &configuration : configurations)
             points += configuration.samples.size();
         std::ostringstream out;
         out << "<?xml version=\"1.0\"?>\n"
@@ -183,17 +183,17 @@ namespace flexroute
         auto scalarArray = [&](const char *name, const char *type, auto value) {
             out << "        <DataArray type=\"" << type << "\" Name=\"" << name << "\" format=\"ascii\">\n";
             for (std::size_t c = 0; c < configurations.size(); ++c)
-                for (const CentrelineSample &sample : configurations[c].samples)
+                for (const ConfigurationSample &sample : configurations[c].samples)
                     out << "          " << value(c, sample) << '\n';
             out << "        </DataArray>\n";
         };
-        scalarArray("clearance", "Float64", [](std::size_t, const CentrelineSample &p) { return general(vtkValue(p.clearance), 17); });
-        scalarArray("curvature", "Float64", [](std::size_t, const CentrelineSample &p) { return general(vtkValue(p.curvature), 17); });
-        scalarArray("s", "Float64", [](std::size_t, const CentrelineSample &p) { return general(p.s, 17); });
-        scalarArray("config", "Int32", [](std::size_t c, const CentrelineSample &) { return std::to_string(c); });
+        scalarArray("clearance", "Float64", [](std::size_t, const ConfigurationSample &p) { return general(vtkValue(p.clearance), 17); });
+        scalarArray("curvature", "Float64", [](std::size_t, const ConfigurationSample &p) { return general(vtkValue(p.curvature), 17); });
+        scalarArray("s", "Float64", [](std::size_t, const ConfigurationSample &p) { return general(p.s, 17); });
+        scalarArray("config", "Int32", [](std::size_t c, const ConfigurationSample &) { return std::to_string(c); });
         out << "        <DataArray type=\"Float64\" Name=\"tangent\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-        for (const Configuration &configuration : configurations)
-            for (const CentrelineSample &p : configuration.samples)
+        for (const SampledConfiguration &configuration : configurations)
+            for (const ConfigurationSample &p : configuration.samples)
                 out << "          " << general(p.tangent.x(), 17) << ' ' << general(p.tangent.y(), 17) << ' '
                     << general(p.tangent.z(), 17) << '\n';
         out << "        </DataArray>\n      </PointData>\n"
@@ -203,8 +203,8 @@ namespace flexroute
             out << "          " << c << '\n';
         out << "        </DataArray>\n      </CellData>\n"
             << "      <Points>\n        <DataArray type=\"Float64\" Name=\"Points\" NumberOfComponents=\"3\" format=\"ascii\">\n";
-        for (const Configuration &configuration : configurations)
-            for (const CentrelineSample &p : configuration.samples)
+        for (const SampledConfiguration &configuration : configurations)
+            for (const ConfigurationSample &p : configuration.samples)
                 out << "          " << general(p.position.x(), 17) << ' ' << general(p.position.y(), 17) << ' '
                     << general(p.position.z(), 17) << '\n';
         out << "        </DataArray>\n      </Points>\n      <Lines>\n"
@@ -213,7 +213,7 @@ namespace flexroute
             out << "          " << i << '\n';
         out << "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
         std::size_t offset = 0;
-        for (const Configuration &configuration : configurations)
+        for (const SampledConfiguration &configuration : configurations)
         {
             offset += configuration.samples.size();
             out << "          " << offset << '\n';

@@ -4,10 +4,10 @@
 #include <cmath>
 #include <sstream>
 
-#include "flexroute/common/Format.h"
 #include "flexroute/common/Constants.h"
+#include "flexroute/common/Errors.h"
+#include "flexroute/common/Format.h"
 #include "flexroute/outputs/BendTable.h"
-#include "flexroute/result/Centreline.h"
 #include "flexroute/outputs/PlotWriters.h"
 #include "flexroute/outputs/TubeMesh.h"
 
@@ -18,18 +18,23 @@ namespace flexroute
 
     namespace
     {
-        std::string value(const nlohmann::json &object, const char *key, int decimals = 3, const char *unit = "")
+        const char *const kNone = "—";
+
+        /** A figure route.json holds as a number (fixed, 3 decimals; "inf" where it is infinite). */
+        std::string number(double value, const char *unit = "")
         {
-            if (!object.contains(key) || object[key].is_null())
-                return "—";
-            const nlohmann::json &v = object[key];
-            if (v.is_boolean())
-                return v.get<bool>() ? "yes" : "no";
-            if (v.is_number_integer())
-                return std::to_string(v.get<long long>()) + unit;
-            if (v.is_number())
-                return fixed(v.get<double>(), decimals) + unit;
-            return v.is_string() ? v.get<std::string>() : v.dump();
+            return fixed(value, 3) + unit;
+        }
+
+        /** A figure route.json holds as null when it is not finite ("—"). */
+        std::string nullable(double value, const char *unit = "")
+        {
+            return std::isfinite(value) ? number(value, unit) : kNone;
+        }
+
+        std::string yesNo(bool value)
+        {
+            return value ? "yes" : "no";
         }
 
         void constraints(std::ostringstream &out, const Scenario &scenario)
@@ -50,37 +55,35 @@ namespace flexroute
                 << general(scenario.goal.position.z()) << " |\n\n";
         }
 
-        void figures(std::ostringstream &out, const nlohmann::json &route)
+        void figures(std::ostringstream &out, const NominalResult &n, const RefinedResult *r)
         {
-            const nlohmann::json &n = route["nominal"];
-            out << "## Result\n\n| figure | nominal |" << (route.contains("refined") ? " refined |" : "") << "\n|---|---|"
-                << (route.contains("refined") ? "---|" : "") << "\n";
-            const nlohmann::json empty = nlohmann::json::object();
-            const nlohmann::json &r = route.contains("refined") ? route["refined"] : empty;
-            auto row = [&](const char *label, const char *key, const char *unit) {
-                out << "| " << label << " | " << value(n, key, 3, unit) << " |";
-                if (route.contains("refined"))
-                    out << ' ' << value(r, key, 3, unit) << " |";
+            out << "## Result\n\n| figure | nominal |" << (r ? " refined |" : "") << "\n|---|---|" << (r ? "---|" : "")
+                << "\n";
+            auto row = [&](const char *label, const std::string &nominal, const std::string &refined) {
+                out << "| " << label << " | " << nominal << " |";
+                if (r)
+                    out << ' ' << refined << " |";
                 out << '\n';
             };
-            row("length", "length", " mm");
-            row("bends", "bends", "");
-            row("min bend radius", "min_bend_radius", " mm");
-            row("min straight (ends doubled)", "min_straight_length", " mm");
-            row("min clearance", "min_clearance", " mm");
-            row("cost (Eq. 12)", "cost", "");
-            if (route.contains("refined"))
+            const RefinedResult::Figures q = r ? r->figures : RefinedResult::Figures{};
+            row("length", number(n.length, " mm"), number(q.length, " mm"));
+            row("bends", std::to_string(n.bends), kNone);
+            row("min bend radius", nullable(n.minBendRadius, " mm"), nullable(q.minBendRadius, " mm"));
+            row("min straight (ends doubled)", nullable(n.minStraightLength, " mm"), kNone);
+            row("min clearance", number(n.minClearance, " mm"), nullable(q.minClearance, " mm"));
+            row("cost (Eq. 12)", number(n.cost), kNone);
+            if (r)
             {
-                row("feasible", "feasible", "");
-                row("feedback iterations", "feedback_iterations", "");
-                row("contact energy", "contact_energy", "");
+                row("feasible", kNone, yesNo(q.feasible));
+                row("feedback iterations", kNone, std::to_string(r->feedbackIterations));
+                row("contact energy", kNone, number(q.contactEnergy));
             }
             out << '\n';
         }
 
-        void bendTable(std::ostringstream &out, const nlohmann::json &route)
+        void bendTable(std::ostringstream &out, const NominalResult &nominal)
         {
-            const BendTable table = computeBendTable(piecesFromRouteJson(route));
+            const BendTable table = computeBendTable(nominal.segments);
             out << "## Bend table (LRA)\n\nR: signed rotation of the bending plane normal n_i = unit(d_i x d_i+1) from "
                    "the previous bend's, right-handed about the feed direction; R_1 = 0. Angles in degrees.\n\n"
                 << "| bend | L [mm] | R [deg] | A [deg] | CLR [mm] |\n|---|---|---|---|---|\n";
@@ -94,63 +97,76 @@ namespace flexroute
                 << " mm\n\n";
         }
 
-        void timings(std::ostringstream &out, const nlohmann::json &route)
+        void timings(std::ostringstream &out, const RouteStats &stats)
         {
-            if (!route.contains("stats") || !route["stats"].contains("time") || !route["stats"]["time"].is_object())
-                return;
+            const RouteStats::Times &t = stats.time;
             out << "## Timings\n\n| phase | time [s] |\n|---|---|\n";
-            for (const auto &[phase, seconds] : route["stats"]["time"].items())
-                out << "| " << phase << " | " << (seconds.is_number() ? fixed(seconds.get<double>(), 3) : seconds.dump())
-                    << " |\n";
-            const nlohmann::json &stats = route["stats"];
-            out << "\nStrategy " << value(stats, "strategy") << ", sweep " << value(stats, "sweep") << ", heap extractions "
-                << value(stats, "heap_extractions") << ", heap size " << value(stats, "heap_size") << ".\n\n";
+            for (const auto &[phase, seconds] : {std::pair<const char *, double>{"prepare", t.prepare},
+                                                 {"refine", t.refine},
+                                                 {"search", t.search},
+                                                 {"sweep", t.sweep},
+                                                 {"total", t.total}})
+                out << "| " << phase << " | " << fixed(seconds, 3) << " |\n";
+            out << "\nStrategy " << toString(stats.strategy) << ", sweep " << yesNo(stats.sweep) << ", heap extractions "
+                << stats.heapExtractions << ", heap size " << stats.heapSize << ".\n\n";
+        }
+
+        const ComponentResult &firstComponent(const RouteResult &result)
+        {
+            if (result.components.empty())
+                throw InvalidArgument("report: the route result holds no component");
+            return result.components.front();
         }
     }  // namespace
 
-    std::string reportMarkdown(const Scenario &scenario, const nlohmann::json &route, const VerificationReport *verification)
+    std::string reportMarkdown(const Scenario &scenario, const RouteResult &result, const VerificationReport *verification)
     {
+        const ComponentResult &component = firstComponent(result);
         std::ostringstream out;
         out << "# flexroute report: " << scenario.name << "\n\n";
         if (!scenario.description.empty())
             out << scenario.description << "\n\n";
         out << "Scenario file: `" << (scenario.sourceFile.empty() ? "(built in code)" : scenario.sourceFile) << "`, "
-            << scenario.obstacles.size() << " obstacles. Status: **" << value(route, "status") << "**";
-        if (route.contains("message") && route["message"].is_string() && !route["message"].get<std::string>().empty())
-            out << " — " << route["message"].get<std::string>();
+            << scenario.obstacles.size() << " obstacles. Status: **" << toString(result.status) << "**";
+        if (!result.message.empty())
+            out << " — " << result.message;
         out << "\n\n";
         constraints(out, scenario);
-        if (route.contains("nominal") && route["nominal"].is_object())
+        if (component.nominal)
         {
-            figures(out, route);
-            bendTable(out, route);
+            figures(out, *component.nominal, component.refined ? &*component.refined : nullptr);
+            bendTable(out, *component.nominal);
         }
         if (verification)
         {
             out << "## Rule check (independent verification)\n\n```\n" << verification->text() << "```\n\n";
         }
-        timings(out, route);
+        timings(out, component.stats);
         return out.str();
     }
 
     std::vector<std::pair<std::string, std::string>> engineerOutputs(const Scenario &scenario, const World &world,
-                                                                     const nlohmann::json &routeJson,
+                                                                     const RouteResult &result,
                                                                      const ViewerOptions &viewerOptions)
     {
-        const std::vector<Configuration> configurations = configurationsFromRouteJson(routeJson);
+        const ComponentResult &component = firstComponent(result);
+        if (!component.nominal)
+            throw InvalidArgument("engineer outputs: the route result has no nominal route (status " +
+                                  std::string(toString(result.status)) + ")");
+        const std::vector<SampledConfiguration> configurations = component.configurations();
         std::vector<TubeMesh> tubes;
-        for (const Configuration &configuration : configurations)
+        for (const SampledConfiguration &configuration : configurations)
             tubes.push_back(makeTubeMesh(configuration, scenario.component.radius));
-        const VerificationReport verification = verifyRoute(scenario, world, routeJson);
+        const VerificationReport verification = verifyRoute(scenario, world, result);
         std::vector<std::pair<std::string, std::string>> files;
-        files.emplace_back("bends.csv", bendTableCsv(computeBendTable(piecesFromRouteJson(routeJson))));
+        files.emplace_back("bends.csv", bendTableCsv(computeBendTable(component.nominal->segments)));
         files.emplace_back("clearance.csv", clearanceCsv(configurations));
         files.emplace_back("clearance.svg", clearanceSvg(configurations, scenario.component.clearance));
         files.emplace_back("component.stl", stlBinary(tubes));
         files.emplace_back("component.glb", glbFile(tubes));
         files.emplace_back("route.vtp", routeVtp(configurations));
         files.emplace_back("viewer.html", viewerHtml(scenario, world, configurations, viewerOptions));
-        files.emplace_back("report.md", reportMarkdown(scenario, routeJson, &verification));
+        files.emplace_back("report.md", reportMarkdown(scenario, result, &verification));
         return files;
     }
 }  // namespace flexroute

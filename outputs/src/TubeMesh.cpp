@@ -107,7 +107,7 @@ namespace flexroute
                 stops[i][2] + f * (stops[i + 1][2] - stops[i][2])};
     }
 
-    TubeMesh makeTubeMesh(const Configuration &configuration, double radius, int sides)
+    TubeMesh makeTubeMesh(const SampledConfiguration &configuration, double radius, int sides)
     {
         const auto &samples = configuration.samples;
         if (samples.size() < 2)

@@ -155,7 +155,7 @@ namespace flexroute
                     {"indices", base64(decimated.indices)}};
         }
 
-        json componentJson(const Configuration &configuration, double radius, int sides)
+        json componentJson(const SampledConfiguration &configuration, double radius, int sides)
         {
             const TubeMesh tube = makeTubeMesh(configuration, radius, sides);
             std::vector<float> positions, normals;
@@ -173,7 +173,7 @@ namespace flexroute
                 if (!std::isfinite(c))
                     c = 1e30f;
             double minimum = std::numeric_limits<double>::infinity();
-            for (const CentrelineSample &sample : configuration.samples)
+            for (const ConfigurationSample &sample : configuration.samples)
                 minimum = std::min(minimum, sample.clearance);
             return {{"name", configuration.name},
                     {"samples", configuration.samples.size()},
@@ -184,17 +184,17 @@ namespace flexroute
                     {"indices", base64(indices)}};
         }
 
-        double rampFull(const std::vector<Configuration> &configurations, double required)
+        double rampFull(const std::vector<SampledConfiguration> &configurations, double required)
         {
             double full = std::max(1.0, 2.0 * required);
-            for (const Configuration &configuration : configurations)
-                for (const CentrelineSample &sample : configuration.samples)
+            for (const SampledConfiguration &configuration : configurations)
+                for (const ConfigurationSample &sample : configuration.samples)
                     if (std::isfinite(sample.clearance))
                         full = std::max(full, sample.clearance);
             return full;
         }
 
-        json sceneJson(const Scenario &scenario, const World &world, const std::vector<Configuration> &configurations,
+        json sceneJson(const Scenario &scenario, const World &world, const std::vector<SampledConfiguration> &configurations,
                        const ViewerOptions &options)
         {
             json primitives = json::array(), meshes = json::array(), components = json::array();
@@ -217,7 +217,7 @@ namespace flexroute
                     primitives.push_back(primitive);
                 }
             }
-            for (const Configuration &configuration : configurations)
+            for (const SampledConfiguration &configuration : configurations)
                 components.push_back(componentJson(configuration, scenario.component.radius, options.tubeSides));
             const Bounds &bounds = world.bounds();
             return {{"name", scenario.name},
@@ -267,7 +267,7 @@ namespace flexroute
         }
     }
 
-    std::string viewerHtml(const Scenario &scenario, const World &world, const std::vector<Configuration> &configurations,
+    std::string viewerHtml(const Scenario &scenario, const World &world, const std::vector<SampledConfiguration> &configurations,
                            const ViewerOptions &options)
     {
         if (options.maxTriangles < 100)

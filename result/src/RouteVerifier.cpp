@@ -8,11 +8,10 @@
 
 #include <Eigen/Geometry>
 
-#include "flexroute/common/Format.h"
-#include "JsonAccess.h"
+#include "AsWritten.h"
 #include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
-#include "flexroute/result/Centreline.h"
+#include "flexroute/common/Format.h"
 
 namespace flexroute
 {
@@ -27,6 +26,12 @@ namespace flexroute
         std::string vec(const Eigen::Vector3d &v)
         {
             return "[" + general(v.x()) + ", " + general(v.y()) + ", " + general(v.z()) + "]";
+        }
+
+        /** A reported figure as the file shows it: a non-finite value is null there. */
+        std::string reportedText(double value)
+        {
+            return std::isfinite(value) ? general(value) : std::string("null");
         }
 
         /** Collects check outcomes and violations (a bounded number listed per check). */
@@ -62,7 +67,7 @@ namespace flexroute
             std::map<std::string, std::size_t> index_;
         };
 
-        /** The geometry rebuilt from the JSON alone. */
+        /** The geometry rebuilt from the keys route.json holds alone. */
         struct Chain
         {
             std::vector<CurvePiece> pieces;
@@ -103,10 +108,24 @@ namespace flexroute
             return "nominal.segments[" + std::to_string(i) + "]";
         }
 
+        /** Eq. 12 with N = the number of bends (docs/router.md): w_L·length + w_N·bends plus a clearance
+            term >= 0, so the reported cost is at least w_L·length + w_N·bends. The one place that judges
+            `nominal.cost`: to be replaced by the exact Eq. 12 once planners/ offers it as a function. */
+        void checkCost(Collector &out, double cost, double length, int bends, const RoutingWeights &w, double relTolerance)
+        {
+            const double bound = w.length * length + w.segments * static_cast<double>(bends);
+            if (cost < bound - relTolerance * std::max(1.0, bound))
+                out.fail("figures", "nominal.cost", cost, bound,
+                         "reported " + general(cost) + " < w_L * length + w_N * bends = " + general(bound) +
+                             " (Eq. 12 lower bound)");
+            out.note("nominal.cost: only the lower bound w_L * length + w_N * bends was checked (the clearance "
+                     "term uses the router's distance field)");
+        }
+
         class Verifier
         {
         public:
-            Verifier(const Scenario &scenario, const World &world, const nlohmann::json &route,
+            Verifier(const Scenario &scenario, const World &world, const RouteResult &route,
                      const VerificationTolerances &tolerances, VerificationReport &report)
               : scenario_(scenario), world_(world), route_(route), tol_(tolerances), report_(report), out_(report)
             {
@@ -115,12 +134,21 @@ namespace flexroute
             void run()
             {
                 checkHeader();
-                if (!route_.contains("nominal"))
+                if (route_.components.size() != 1)
+                {
+                    out_.fail("status", "components", static_cast<double>(route_.components.size()), 1,
+                              "holds " + std::to_string(route_.components.size()) + " components, required 1");
+                    return;
+                }
+                const ComponentResult &component = route_.components.front();
+                if (!component.nominal)
                 {
                     out_.fail("status", "nominal", 0, 1, "missing: nothing to verify");
                     return;
                 }
-                chain_.pieces = piecesFromRouteJson(route_);
+                nominal_ = &*component.nominal;
+                refined_ = component.refined ? &*component.refined : nullptr;
+                chain_.pieces = detail::asWritten(nominal_->segments);
                 if (chain_.pieces.empty())
                 {
                     out_.fail("segments", "nominal.segments", 0, 1, "empty: a route needs at least one segment");
@@ -151,12 +179,12 @@ namespace flexroute
             void checkHeader()
             {
                 out_.begin("status");
-                const nlohmann::json &format = detail::member(route_, "format", "");
-                if (format != "flexroute-route/1")
-                    out_.fail("status", "format", 0, 0, "is " + format.dump() + ", required \"flexroute-route/1\"");
-                const nlohmann::json &status = detail::member(route_, "status", "");
-                if (status != "solved")
-                    out_.fail("status", "status", 0, 0, "is " + status.dump() + ", required \"solved\"");
+                if (route_.format != kRouteFormat1)
+                    out_.fail("status", "format", 0, 0,
+                              "is \"" + route_.format + "\", required \"" + std::string(kRouteFormat1) + "\"");
+                if (route_.status != ResultStatus::Solved)
+                    out_.fail("status", "status", 0, 0,
+                              "is \"" + std::string(toString(route_.status)) + "\", required \"solved\"");
             }
 
             void checkSegments()
@@ -424,31 +452,24 @@ namespace flexroute
                 }
             };
 
-            void checkFigure(const nlohmann::json &part, const std::string &path, const std::string &key, double recomputed,
-                             double tolerance)
+            /** A reported figure against the recomputed one; +inf (null in the file) stands for "none". */
+            void checkFigure(const std::string &key, double reported, double recomputed, double tolerance)
             {
-                if (!part.contains(key))
-                {
-                    out_.fail("figures", path + "." + key, 0, recomputed, "missing (recomputed " + general(recomputed) + ")");
-                    return;
-                }
-                const nlohmann::json &value = part[key];
                 if (!std::isfinite(recomputed))
                 {
-                    if (!value.is_null())
-                        out_.fail("figures", path + "." + key, value.is_number() ? value.get<double>() : 0.0, recomputed,
-                                  "reported " + value.dump() + ", required null (no arc)");
+                    if (std::isfinite(reported))
+                        out_.fail("figures", key, reported, recomputed,
+                                  "reported " + general(reported) + ", required null (no arc)");
                     return;
                 }
-                if (!value.is_number())
+                if (!std::isfinite(reported))
                 {
-                    out_.fail("figures", path + "." + key, 0, recomputed,
-                              "reported " + value.dump() + ", recomputed " + general(recomputed));
+                    out_.fail("figures", key, 0, recomputed,
+                              "reported " + reportedText(reported) + ", recomputed " + general(recomputed));
                     return;
                 }
-                const double reported = value.get<double>();
                 if (!(std::abs(reported - recomputed) <= tolerance))
-                    out_.fail("figures", path + "." + key, reported, recomputed,
+                    out_.fail("figures", key, reported, recomputed,
                               "reported " + general(reported) + ", recomputed " + general(recomputed) + " (tolerance " +
                                   general(tolerance) + ")");
             }
@@ -456,25 +477,25 @@ namespace flexroute
             void checkFigures()
             {
                 out_.begin("figures");
-                const nlohmann::json &nominal = route_["nominal"];
+                const NominalResult &nominal = *nominal_;
                 auto tolerance = [&](double v) { return tol_.figure * std::max(1.0, std::isfinite(v) ? std::abs(v) : 1.0); };
-                checkFigure(nominal, "nominal", "length", report_.length, tolerance(report_.length));
-                checkFigure(nominal, "nominal", "min_bend_radius", report_.minBendRadius, tolerance(report_.minBendRadius));
-                checkFigure(nominal, "nominal", "min_straight_length", report_.minStraightLength,
+                checkFigure("nominal.length", nominal.length, report_.length, tolerance(report_.length));
+                checkFigure("nominal.min_bend_radius", nominal.minBendRadius, report_.minBendRadius,
+                            tolerance(report_.minBendRadius));
+                checkFigure("nominal.min_straight_length", nominal.minStraightLength, report_.minStraightLength,
                             tolerance(report_.minStraightLength));
-                if (nominal.contains("bends"))
-                    checkFigure(nominal, "nominal", "bends", report_.arcCount, 0.0);
+                checkFigure("nominal.bends", nominal.bends, report_.arcCount, 0.0);
                 checkMinClearance(nominal);
-                checkCostBound(nominal);
+                checkCost(out_, nominal.cost, report_.length, report_.arcCount, scenario_.routing.weights, tol_.figure);
             }
 
             /** min_clearance lies between the dense minimum (minus the Lipschitz slack of the dense
                 step) and the dense minimum plus half the largest gap between reported samples. */
-            void checkMinClearance(const nlohmann::json &nominal)
+            void checkMinClearance(const NominalResult &nominal)
             {
-                const double reported = detail::numberOrInfAt(nominal, "min_clearance", "nominal");
+                const double reported = nominal.minClearance;
                 const double dense = report_.minClearance;
-                const double gap = largestSampleGap(nominal);
+                const double gap = largestSampleGap(nominal.samples);
                 const double low = dense - 0.5 * tol_.sampleStep - tol_.position;
                 const double high = dense + 0.5 * gap + tol_.position;
                 if (std::isinf(dense) && std::isinf(reported))
@@ -485,50 +506,28 @@ namespace flexroute
                                   general(low) + ", " + general(high) + "])");
             }
 
-            double largestSampleGap(const nlohmann::json &nominal) const
+            static double largestSampleGap(const std::vector<ConfigurationSample> &samples)
             {
-                const nlohmann::json &samples = detail::arrayAt(nominal, "samples", "nominal");
                 double gap = 0.0;
                 for (std::size_t i = 1; i < samples.size(); ++i)
-                    gap = std::max(gap, detail::numberAt(samples[i], "s", "nominal.samples[" + std::to_string(i) + "]") -
-                                            detail::numberAt(samples[i - 1], "s", "nominal.samples[" + std::to_string(i - 1) + "]"));
+                    gap = std::max(gap, samples[i].s - samples[i - 1].s);
                 return std::min(gap, kMaxSampleGap);
-            }
-
-            void checkCostBound(const nlohmann::json &nominal)
-            {
-                if (!nominal.contains("cost") || !nominal["cost"].is_number())
-                    return;
-                const double cost = nominal["cost"].get<double>();
-                // Eq. 12 with N = the number of bends (docs/router.md): w_L·length + w_N·bends plus a
-                // clearance term >= 0.
-                const RoutingWeights &w = scenario_.routing.weights;
-                const double bound = w.length * report_.length + w.segments * static_cast<double>(report_.arcCount);
-                if (cost < bound - tol_.figure * std::max(1.0, bound))
-                    out_.fail("figures", "nominal.cost", cost, bound,
-                              "reported " + general(cost) + " < w_L * length + w_N * bends = " + general(bound) +
-                                  " (Eq. 12 lower bound)");
-                out_.note("nominal.cost: only the lower bound w_L * length + w_N * bends was checked (the clearance "
-                          "term uses the router's distance field)");
             }
 
             void checkSamples()
             {
                 out_.begin("samples");
-                const nlohmann::json &nominal = route_["nominal"];
-                const std::vector<Configuration> configurations = configurationsFromRouteJson(route_);
-                const std::vector<CentrelineSample> &samples = configurations.front().samples;
+                const std::vector<ConfigurationSample> &samples = nominal_->samples;
                 if (samples.empty())
                 {
                     out_.fail("samples", "nominal.samples", 0, 2, "empty, required from s=0 to s=length");
                     return;
                 }
-                (void)nominal;
                 checkSampleRange(samples, "nominal", chain_.length);
                 double minReported = kInfinity;
                 for (std::size_t i = 0; i < samples.size(); ++i)
                 {
-                    const CentrelineSample &sample = samples[i];
+                    const ConfigurationSample &sample = samples[i];
                     const std::string key = "nominal.samples[" + std::to_string(i) + "]";
                     const auto [p, t] = pointAt(chain_, sample.s);
                     const double off = (sample.position - p).norm();
@@ -542,13 +541,13 @@ namespace flexroute
                     checkSampleClearance(sample, key);
                     minReported = std::min(minReported, sample.clearance);
                 }
-                const double reported = detail::numberOrInfAt(nominal, "min_clearance", "nominal");
+                const double reported = nominal_->minClearance;
                 if (std::isfinite(minReported) && reported > minReported + tol_.position)
                     out_.fail("figures", "nominal.min_clearance", reported, minReported,
                               "reported " + general(reported) + " > the smallest sample clearance " + general(minReported));
             }
 
-            void checkSampleRange(const std::vector<CentrelineSample> &samples, const std::string &path, double length)
+            void checkSampleRange(const std::vector<ConfigurationSample> &samples, const std::string &path, double length)
             {
                 if (std::abs(samples.front().s) > tol_.position)
                     out_.fail("samples", path + ".samples[0].s", samples.front().s, 0.0, "first s must be 0");
@@ -571,7 +570,7 @@ namespace flexroute
                 }
             }
 
-            void checkSampleClearance(const CentrelineSample &sample, const std::string &key)
+            void checkSampleClearance(const ConfigurationSample &sample, const std::string &key)
             {
                 const double expected = world_.distance(sample.position) - scenario_.component.radius;
                 if (std::isinf(expected) && std::isinf(sample.clearance))
@@ -583,17 +582,15 @@ namespace flexroute
 
             void checkRefined()
             {
-                if (!route_.contains("refined") || route_["refined"].is_null())
+                if (!refined_)
                     return;
                 out_.begin("refined");
-                const nlohmann::json &refined = route_["refined"];
-                const std::vector<Configuration> configurations = configurationsFromRouteJson(route_);
-                if (configurations.size() < 2 || configurations[1].samples.empty())
+                const std::vector<ConfigurationSample> &samples = refined_->samples;
+                if (samples.empty())
                 {
                     out_.fail("refined", "refined.samples", 0, 2, "empty");
                     return;
                 }
-                const std::vector<CentrelineSample> &samples = configurations[1].samples;
                 double polyline = 0.0, minClearance = kInfinity, maxCurvature = 0.0;
                 for (std::size_t i = 0; i < samples.size(); ++i)
                 {
@@ -608,7 +605,7 @@ namespace flexroute
                                   expected, "reported " + general(samples[i].clearance) + ", exact distance minus radius " +
                                                 general(expected));
                 }
-                const double length = detail::numberAt(refined, "length", "refined");
+                const double length = refined_->figures.length;
                 if (std::abs(length - polyline) > tol_.refinedLength * std::max(1.0, polyline))
                     out_.fail("refined", "refined.length", length, polyline,
                               "reported " + general(length) + ", sample polyline " + general(polyline));
@@ -618,12 +615,12 @@ namespace flexroute
                               "samples must run from s=0 to s=length");
                 checkRefinedPort("refined start", samples.front().position, scenario_.start.position);
                 checkRefinedPort("refined end", samples.back().position, scenario_.goal.position);
-                const double reportedMin = detail::numberOrInfAt(refined, "min_clearance", "refined");
+                const double reportedMin = refined_->figures.minClearance;
                 if (!(std::isinf(reportedMin) && std::isinf(minClearance)) && !(std::abs(reportedMin - minClearance) <= tol_.position))
                     out_.fail("refined", "refined.min_clearance", reportedMin, minClearance,
                               "reported " + general(reportedMin) + ", smallest sample clearance " + general(minClearance));
-                checkRefinedBendRadius(refined, maxCurvature);
-                checkRefinedFeasible(refined, minClearance, maxCurvature);
+                checkRefinedBendRadius(maxCurvature);
+                checkRefinedFeasible(minClearance, maxCurvature);
             }
 
             void checkRefinedPort(const std::string &where, const Eigen::Vector3d &actual, const Eigen::Vector3d &port)
@@ -635,23 +632,23 @@ namespace flexroute
                                   general(tol_.refinedPort) + ")");
             }
 
-            void checkRefinedBendRadius(const nlohmann::json &refined, double maxCurvature)
+            void checkRefinedBendRadius(double maxCurvature)
             {
-                if (!refined.contains("min_bend_radius") || maxCurvature <= 0.0)
+                if (maxCurvature <= 0.0)
                     return;
-                const double reported = detail::numberOrInfAt(refined, "min_bend_radius", "refined");
+                const double reported = refined_->figures.minBendRadius;
                 const double expected = 1.0 / maxCurvature;
                 if (!(std::abs(reported - expected) <= tol_.figure * std::max(1.0, expected)))
                     out_.fail("refined", "refined.min_bend_radius", reported, expected,
                               "reported " + general(reported) + ", 1 / max sample curvature " + general(expected));
             }
 
-            void checkRefinedFeasible(const nlohmann::json &refined, double minClearance, double maxCurvature)
+            void checkRefinedFeasible(double minClearance, double maxCurvature)
             {
                 const double rmin = scenario_.component.minBendRadius;
                 const bool feasible = minClearance >= 0.0 && maxCurvature <= (1.0 / rmin) * (1.0 + 1e-9);
-                if (refined.contains("feasible") && refined["feasible"].is_boolean() && refined["feasible"].get<bool>() != feasible)
-                    out_.fail("refined", "refined.feasible", refined["feasible"].get<bool>(), feasible,
+                if (refined_->figures.feasible != feasible)
+                    out_.fail("refined", "refined.feasible", refined_->figures.feasible, feasible,
                               std::string("reported ") + (feasible ? "false" : "true") + ", recomputed " +
                                   (feasible ? "true" : "false") + " (min clearance " + general(minClearance) +
                                   ", min bend radius " + general(maxCurvature > 0.0 ? 1.0 / maxCurvature : kInfinity) + ")");
@@ -662,7 +659,9 @@ namespace flexroute
 
             const Scenario &scenario_;
             const World &world_;
-            const nlohmann::json &route_;
+            const RouteResult &route_;
+            const NominalResult *nominal_{nullptr};
+            const RefinedResult *refined_{nullptr};
             const VerificationTolerances &tol_;
             VerificationReport &report_;
             Collector out_;
@@ -697,14 +696,14 @@ namespace flexroute
         return out.str();
     }
 
-    VerificationReport verifyRoute(const Scenario &scenario, const World &world, const nlohmann::json &routeJson,
+    VerificationReport verifyRoute(const Scenario &scenario, const World &world, const RouteResult &route,
                                    const VerificationTolerances &tolerances)
     {
         if (!(tolerances.position > 0.0 && tolerances.direction > 0.0 && tolerances.figure > 0.0 &&
               tolerances.sampleStep > 0.0 && tolerances.refinedPort > 0.0 && tolerances.refinedLength > 0.0))
             throw InvalidArgument("verifyRoute: every tolerance must be > 0");
         VerificationReport report;
-        Verifier(scenario, world, routeJson, tolerances, report).run();
+        Verifier(scenario, world, route, tolerances, report).run();
         return report;
     }
 }  // namespace flexroute

@@ -9,8 +9,11 @@
 
 #include <gtest/gtest.h>
 
-#include "flexroute/result/RefinedJson.h"
+#include <nlohmann/json.hpp>
+
 #include "flexroute/outputs/ClearanceProfiles.h"
+#include "flexroute/result/RouteJsonWriter.h"
+#include "flexroute/result/RouteResultBuilder.h"
 #include "flexroute/loop/FeedbackLoop.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/common/Errors.h"
@@ -190,7 +193,8 @@ namespace flexroute
     TEST(SagContactLoop, RefinedJsonCarriesTheRouteJsonKeys)
     {
         const RoutingLoopResult &result = defaultResult();
-        const nlohmann::json j = refinedJson(result);
+        const RouteResult document = buildRouteResult(sagScenario(), sagWorld(), result.router, &result, {});
+        const nlohmann::json j = nlohmann::json::parse(writeRouteJson(document)).at("refined");
         EXPECT_EQ(j.at("design").at("length_scale").get<double>(), result.after.lengthScale);
         EXPECT_EQ(j.at("design").at("twist_start").get<double>(), result.after.twistStart);
         EXPECT_EQ(j.at("design").at("twist_goal").get<double>(), result.after.twistGoal);
@@ -221,7 +225,7 @@ namespace flexroute
         ASSERT_TRUE(result.router.solved());
         EXPECT_NEAR(result.router.route.length(), 600.0, 1e-6);
         EXPECT_EQ(clearanceProfilesCsv(result), "node,s_nominal,q0,s_q,q,s_refined,q_star\n");
-        EXPECT_THROW(refinedJson(result), InvalidArgument);
+        EXPECT_THROW(buildRefinedResult(result), InvalidArgument);
 
         scenario.refinement.reset();
         const RoutingLoopResult noBlock = runRoutingLoop(scenario, sagWorld());

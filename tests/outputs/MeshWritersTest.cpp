@@ -5,9 +5,11 @@
 #include <cstring>
 #include <sstream>
 
+#include <nlohmann/json.hpp>
+
 #include "result/ResultTestSupport.h"
 #include "flexroute/common/Errors.h"
-#include "flexroute/result/Centreline.h"
+#include "flexroute/result/SampledConfiguration.h"
 #include "flexroute/outputs/PlotWriters.h"
 #include "flexroute/outputs/TubeMesh.h"
 
@@ -15,12 +17,12 @@ using namespace flexroute;
 
 namespace
 {
-    Configuration configurationOf(const Route &route, const std::string &name, double spacing = 1.0)
+    SampledConfiguration configurationOf(const Route &route, const std::string &name, double spacing = 1.0)
     {
-        Configuration c{name, {}};
+        SampledConfiguration c{name, {}};
         for (const CurveSample &s : route.sample(spacing))
         {
-            CentrelineSample sample;
+            ConfigurationSample sample;
             sample.s = s.s;
             sample.position = s.position;
             sample.tangent = s.tangent;
@@ -66,7 +68,7 @@ namespace
 TEST(TubeMesh, BinaryStlParsesBackWithVerticesOnTheTube)
 {
     const Route route = test::threeBendRoute();
-    const Configuration nominal = configurationOf(route, "nominal");
+    const SampledConfiguration nominal = configurationOf(route, "nominal");
     const TubeMesh tube = makeTubeMesh(nominal, 2.0, 12);
     const std::size_t rings = nominal.samples.size();
     EXPECT_EQ(tube.triangles.size(), 2 * 12 * (rings - 1) + 2 * 12);  // sides + two caps
@@ -103,7 +105,7 @@ TEST(TubeMesh, RotationMinimisingFramesDoNotTwistOnStraights)
 {
     // On a straight leg the ring's first vertex keeps its offset direction from ring to ring.
     const Route route = test::threeBendRoute();
-    const Configuration nominal = configurationOf(route, "nominal");
+    const SampledConfiguration nominal = configurationOf(route, "nominal");
     const TubeMesh tube = makeTubeMesh(nominal, 2.0, 8);
     const Eigen::Vector3f first = tube.positions[0] - Eigen::Vector3f::Zero();
     for (int ring = 1; ring < 70; ++ring)  // s < 70: still on the first straight (x axis)
@@ -111,16 +113,16 @@ TEST(TubeMesh, RotationMinimisingFramesDoNotTwistOnStraights)
         const Eigen::Vector3f offset = tube.positions[8 * ring] - nominal.samples[ring].position.cast<float>();
         EXPECT_LT((offset - first).norm(), 1e-4) << ring;
     }
-    EXPECT_THROW(makeTubeMesh(Configuration{"one", {CentrelineSample{}}}, 2.0), InvalidArgument);
+    EXPECT_THROW(makeTubeMesh(SampledConfiguration{"one", {ConfigurationSample{}}}, 2.0), InvalidArgument);
     EXPECT_THROW(makeTubeMesh(configurationOf(route, "x"), -1.0), InvalidArgument);
 }
 
 TEST(TubeMesh, GlbIsValidGltfBinaryWithOneMeshPerConfiguration)
 {
     const Route route = test::threeBendRoute();
-    const Configuration nominal = configurationOf(route, "nominal");
-    Configuration refined = configurationOf(route, "refined", 2.0);
-    for (CentrelineSample &s : refined.samples)
+    const SampledConfiguration nominal = configurationOf(route, "nominal");
+    SampledConfiguration refined = configurationOf(route, "refined", 2.0);
+    for (ConfigurationSample &s : refined.samples)
         s.position.z() -= 0.5;  // a sagging copy
     const std::vector<TubeMesh> tubes{makeTubeMesh(nominal, 2.0), makeTubeMesh(refined, 2.0)};
     const std::string glb = glbFile(tubes);
@@ -189,7 +191,7 @@ TEST(TubeMesh, GlbIsValidGltfBinaryWithOneMeshPerConfiguration)
 TEST(PlotWriters, VtpParsesBackWithArraysOfTheRightLength)
 {
     const Route route = test::threeBendRoute();
-    const std::vector<Configuration> configurations{configurationOf(route, "nominal"), configurationOf(route, "refined", 3.0)};
+    const std::vector<SampledConfiguration> configurations{configurationOf(route, "nominal"), configurationOf(route, "refined", 3.0)};
     const std::size_t points = configurations[0].samples.size() + configurations[1].samples.size();
     const test::XmlElement root = test::XmlParser(routeVtp(configurations)).parse();
     EXPECT_EQ(root.name, "VTKFile");
@@ -226,7 +228,7 @@ TEST(PlotWriters, VtpParsesBackWithArraysOfTheRightLength)
 TEST(PlotWriters, ClearanceSvgIsWellFormedWithOnePointPerSample)
 {
     const Route route = test::threeBendRoute();
-    const std::vector<Configuration> configurations{configurationOf(route, "nominal"), configurationOf(route, "refined", 2.5)};
+    const std::vector<SampledConfiguration> configurations{configurationOf(route, "nominal"), configurationOf(route, "refined", 2.5)};
     const std::string svg = clearanceSvg(configurations, 1.0);
     const test::XmlElement root = test::XmlParser(svg).parse();
     EXPECT_EQ(root.name, "svg");
@@ -255,27 +257,11 @@ TEST(PlotWriters, ClearanceSvgIsWellFormedWithOnePointPerSample)
 TEST(PlotWriters, ClearanceCsvHasOneRowPerSample)
 {
     const Route route = test::threeBendRoute();
-    const std::vector<Configuration> configurations{configurationOf(route, "nominal")};
+    const std::vector<SampledConfiguration> configurations{configurationOf(route, "nominal")};
     std::istringstream csv(clearanceCsv(configurations));
     std::string line;
     std::size_t rows = 0;
     while (std::getline(csv, line))
         rows += line.rfind("nominal,", 0) == 0;
     EXPECT_EQ(rows, configurations[0].samples.size());
-}
-
-TEST(Centreline, ConfigurationsFromRouteJsonRecoverSamplesAndCurvature)
-{
-    const Scenario scenario = test::threeBendScenario();
-    const auto world = World::build(scenario);
-    nlohmann::json json = test::routeJson(test::threeBendRoute(), scenario, *world);
-    nlohmann::json sample{{"s", 0.0}, {"position", {0, 0, 0}}, {"tangent", {1, 0, 0}}, {"curvature", 0.01}, {"clearance", nullptr}};
-    json["refined"] = nlohmann::json{{"length", 10.0}, {"samples", nlohmann::json::array({sample})}};
-    const auto configurations = configurationsFromRouteJson(json);
-    ASSERT_EQ(configurations.size(), 2u);
-    EXPECT_EQ(configurations[0].samples.size(), json["nominal"]["samples"].size());
-    EXPECT_DOUBLE_EQ(configurations[0].samples[100].curvature, 1.0 / 20.0);  // s = 100 lies on the first arc
-    EXPECT_DOUBLE_EQ(configurations[0].samples[50].curvature, 0.0);
-    EXPECT_TRUE(std::isinf(configurations[1].samples[0].clearance));
-    EXPECT_DOUBLE_EQ(configurations[1].samples[0].curvature, 0.01);
 }

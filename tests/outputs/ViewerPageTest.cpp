@@ -14,7 +14,7 @@
 #include <unistd.h>
 
 #include "result/ResultTestSupport.h"
-#include "flexroute/result/Centreline.h"
+#include "flexroute/result/SampledConfiguration.h"
 #include "flexroute/outputs/ViewerPage.h"
 
 using namespace flexroute;
@@ -194,12 +194,15 @@ TEST(Viewer, PageLoadsInHeadlessChromiumAndShowsTheComponent)
     obstacles.push_back({mesh, "obstacles[4].mesh"});
     const Scenario scenario = test::threeBendScenario(obstacles);
     const auto world = World::build(scenario);
-    nlohmann::json json = test::routeJson(test::threeBendRoute(), scenario, *world);
-    nlohmann::json refined = json["nominal"];
-    for (auto &sample : refined["samples"])
-        sample["position"][2] = sample["position"][2].get<double>() - 1.0;
-    json["refined"] = {{"length", json["nominal"]["length"]}, {"samples", refined["samples"]}};
-    const std::string html = viewerHtml(scenario, *world, configurationsFromRouteJson(json));
+    RouteResult result = test::routeResult(test::threeBendRoute(), scenario, *world);
+    ComponentResult &component = result.components.front();
+    RefinedResult refined;  // a sagging copy of the nominal route
+    refined.figures.length = component.nominal->length;
+    refined.samples = component.nominal->samples;
+    for (ConfigurationSample &sample : refined.samples)
+        sample.position.z() -= 1.0;
+    component.refined = refined;
+    const std::string html = viewerHtml(scenario, *world, component.configurations());
     EXPECT_EQ(html.find("<script src"), std::string::npos);  // everything inlined
     std::ofstream(dir / "viewer.html", std::ios::binary) << html;
 

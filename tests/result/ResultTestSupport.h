@@ -1,7 +1,7 @@
-// Shared fixtures of the writers tests: a hand-made three-bend route, its scenario and world, a
-// route.json built from first principles, and a minimal XML well-formedness checker.
-#ifndef FLEXROUTE_TESTS_WRITERS_SUPPORT_H
-#define FLEXROUTE_TESTS_WRITERS_SUPPORT_H
+// Shared fixtures of the result and outputs tests: a hand-made three-bend route, its scenario and
+// world, a route result built from first principles, and a minimal XML well-formedness checker.
+#ifndef FLEXROUTE_TESTS_RESULT_SUPPORT_H
+#define FLEXROUTE_TESTS_RESULT_SUPPORT_H
 
 #include <algorithm>
 #include <cctype>
@@ -15,13 +15,13 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
-#include <nlohmann/json.hpp>
 
-#include "flexroute/scenarios/Scenario.h"
-#include "flexroute/scenarios/World.h"
 #include "flexroute/common/Constants.h"
 #include "flexroute/geometry/ConstructionSegment.h"
 #include "flexroute/geometry/Route.h"
+#include "flexroute/result/RouteResult.h"
+#include "flexroute/scenarios/Scenario.h"
+#include "flexroute/scenarios/World.h"
 
 namespace flexroute::test
 {
@@ -61,24 +61,17 @@ namespace flexroute::test
         return scenario;
     }
 
-    inline nlohmann::json vectorJson(const Eigen::Vector3d &v) { return nlohmann::json::array({v.x(), v.y(), v.z()}); }
-
-    /** A route.json per docs/route.md for \e route in \e world (the test's own writer). */
-    inline nlohmann::json routeJson(const Route &route, const Scenario &scenario, const World &world)
+    /** A route result per docs/route.md for \e route in \e world, its figures computed here from first
+        principles (the test's own builder, independent of buildRouteResult()). */
+    inline RouteResult routeResult(const Route &route, const Scenario &scenario, const World &world)
     {
-        nlohmann::json segments = nlohmann::json::array(), samples = nlohmann::json::array();
+        NominalResult nominal;
         double shortest = INFINITY, first = 0, current = 0, minClearance = INFINITY, minRadius = INFINITY;
         int arcs = 0;
         for (const CurvePiece &p : route.pieces())
         {
-            nlohmann::json s{{"type", p.isArc() ? "arc" : "line"}, {"start", vectorJson(p.start)}, {"end", vectorJson(p.end)},
-                             {"length", p.length}};
             if (p.isArc())
             {
-                s["center"] = vectorJson(p.center);
-                s["normal"] = vectorJson(p.normal);
-                s["radius"] = p.radius;
-                s["angle"] = p.angle;
                 if (arcs == 0)
                     first = current;
                 else
@@ -89,22 +82,36 @@ namespace flexroute::test
             }
             else
                 current += p.length;
-            segments.push_back(s);
+            nominal.segments.push_back(p);
         }
         for (const CurveSample &sample : route.sample(1.0))
         {
             const double clearance = world.distance(sample.position) - scenario.component.radius;
             minClearance = std::min(minClearance, clearance);
-            samples.push_back({{"s", sample.s}, {"position", vectorJson(sample.position)},
-                               {"tangent", vectorJson(sample.tangent)}, {"clearance", clearance}});
+            nominal.samples.push_back({sample.s, sample.position, sample.tangent, sample.curvature, clearance});
         }
-        nlohmann::json nominal{{"length", route.length()}, {"cost", route.length()},
-                               {"min_bend_radius", arcs ? nlohmann::json(minRadius) : nlohmann::json(nullptr)},
-                               {"min_straight_length",
-                                arcs ? nlohmann::json(std::min({shortest, 2 * first, 2 * current})) : nlohmann::json(nullptr)},
-                               {"min_clearance", minClearance}, {"bends", arcs}, {"segments", segments}, {"samples", samples}};
-        return {{"format", "flexroute-route/1"}, {"scenario", scenario.name}, {"status", "solved"}, {"message", ""},
-                {"nominal", nominal}, {"stats", {{"time", {{"prepare", 0.1}, {"search", 0.2}, {"total", 0.3}}}}}};
+        nominal.length = route.length();
+        nominal.cost = route.length();
+        nominal.minBendRadius = arcs ? minRadius : INFINITY;
+        nominal.minStraightLength = arcs ? std::min({shortest, 2 * first, 2 * current}) : INFINITY;
+        nominal.minClearance = minClearance;
+        nominal.bends = arcs;
+        ComponentResult component;
+        component.name = scenario.name;
+        component.status = ResultStatus::Solved;
+        component.nominal = std::move(nominal);
+        component.stats.time = {0.1, 0.0, 0.2, 0.0, 0.3};  // prepare, sweep, search, refine, total
+        RouteResult result;
+        result.scenario = scenario.name;
+        result.status = ResultStatus::Solved;
+        result.components.push_back(std::move(component));
+        return result;
+    }
+
+    /** The nominal part of a result made by routeResult(). */
+    inline NominalResult &nominalOf(RouteResult &result)
+    {
+        return *result.components.front().nominal;
     }
 
     /** A parsed XML element (enough for SVG and VTP checks). */

@@ -1,5 +1,5 @@
-// verifyRoute: a correct hand-made route passes; each kind of hand-made breakage is caught with
-// its actual and required value.
+// verifyRoute: a correct hand-made route result passes; each kind of hand-made breakage is caught
+// with its actual and required value.
 #include <gtest/gtest.h>
 
 #include <set>
@@ -17,7 +17,8 @@ namespace
         Scenario scenario = test::threeBendScenario();
         std::shared_ptr<const World> world = World::build(scenario);
         Route route = test::threeBendRoute();
-        nlohmann::json json = test::routeJson(route, scenario, *world);
+        RouteResult result = test::routeResult(route, scenario, *world);
+        NominalResult &nominal() { return test::nominalOf(result); }
     };
 
     const RouteCheck *check(const VerificationReport &report, const std::string &name)
@@ -47,7 +48,7 @@ namespace
 TEST(VerifyRoute, CorrectHandMadeRoutePasses)
 {
     Fixture f;
-    const VerificationReport report = verifyRoute(f.scenario, *f.world, f.json);
+    const VerificationReport report = verifyRoute(f.scenario, *f.world, f.result);
     EXPECT_TRUE(report.ok()) << report.text();
     for (const char *name : {"status", "segments", "ports", "continuity", "bend radii", "straight runs", "collision",
                              "bounds", "figures", "samples"})
@@ -68,7 +69,7 @@ TEST(VerifyRoute, MovedPortIsCaught)
     Fixture f;
     Scenario moved = f.scenario;
     moved.goal.position += Eigen::Vector3d(0, 0, 0.01);
-    const VerificationReport report = verifyRoute(moved, *f.world, f.json);
+    const VerificationReport report = verifyRoute(moved, *f.world, f.result);
     expectOnlyFailing(report, {"ports"});
     const RouteViolation *v = firstViolation(report, "ports");
     ASSERT_NE(v, nullptr);
@@ -80,10 +81,10 @@ TEST(VerifyRoute, KinkIsCaught)
 {
     Fixture f;
     // Tilt the first line: its end stays on the joint, its start moves, so the joint has a kink.
-    f.json["nominal"]["segments"][0]["start"] = {0.0, -5.0, 0.0};
+    f.nominal().segments[0].start = Eigen::Vector3d(0.0, -5.0, 0.0);
     const double chord = std::hypot(80.0, 5.0);
-    f.json["nominal"]["segments"][0]["length"] = chord;
-    const VerificationReport report = verifyRoute(f.scenario, *f.world, f.json);
+    f.nominal().segments[0].length = chord;
+    const VerificationReport report = verifyRoute(f.scenario, *f.world, f.result);
     ASSERT_FALSE(check(report, "continuity")->passed) << report.text();
     const RouteViolation *v = firstViolation(report, "continuity");
     EXPECT_NEAR(v->actual, std::atan2(5.0, 80.0) * 180.0 / kPi, 1e-6);  // kink in degrees
@@ -94,8 +95,8 @@ TEST(VerifyRoute, RadiusBelowMinimumIsCaught)
 {
     Fixture f;
     const Route tight = test::threeBendRoute(15.0);
-    const nlohmann::json json = test::routeJson(tight, f.scenario, *f.world);
-    const VerificationReport report = verifyRoute(f.scenario, *f.world, json);
+    const RouteResult result = test::routeResult(tight, f.scenario, *f.world);
+    const VerificationReport report = verifyRoute(f.scenario, *f.world, result);
     expectOnlyFailing(report, {"bend radii"});
     const RouteViolation *v = firstViolation(report, "bend radii");
     ASSERT_NE(v, nullptr);
@@ -107,8 +108,8 @@ TEST(VerifyRoute, RadiusBelowMinimumIsCaught)
 TEST(VerifyRoute, RadiusNotAllowedIsCaught)
 {
     Fixture f;
-    const nlohmann::json json = test::routeJson(test::threeBendRoute(25.0), f.scenario, *f.world);
-    const VerificationReport report = verifyRoute(f.scenario, *f.world, json);
+    const RouteResult result = test::routeResult(test::threeBendRoute(25.0), f.scenario, *f.world);
+    const VerificationReport report = verifyRoute(f.scenario, *f.world, result);
     expectOnlyFailing(report, {"bend radii"});
     EXPECT_EQ(check(report, "bend radii")->violations, 3);
     EXPECT_NE(firstViolation(report, "bend radii")->message.find("not an allowed"), std::string::npos);
@@ -119,8 +120,8 @@ TEST(VerifyRoute, ShortStraightIsCaught)
     Fixture f;
     Scenario scenario = f.scenario;
     scenario.goal.position = Eigen::Vector3d(0, 45, 100);  // P2 at y = 45: middle straight 45 − 40 = 5 < l_min
-    const nlohmann::json json = test::routeJson(test::threeBendRoute(20.0, 45.0), scenario, *f.world);
-    const VerificationReport report = verifyRoute(scenario, *f.world, json);
+    const RouteResult result = test::routeResult(test::threeBendRoute(20.0, 45.0), scenario, *f.world);
+    const VerificationReport report = verifyRoute(scenario, *f.world, result);
     expectOnlyFailing(report, {"straight runs"});
     const RouteViolation *v = firstViolation(report, "straight runs");
     ASSERT_NE(v, nullptr);
@@ -133,7 +134,7 @@ TEST(VerifyRoute, ShortEndStraightIsCaught)
     Fixture f;
     Scenario scenario = f.scenario;
     scenario.component.minStraightLength = 170.0;  // ends need 85 > 80, the interior 170 > 60
-    const VerificationReport report = verifyRoute(scenario, *f.world, f.json);
+    const VerificationReport report = verifyRoute(scenario, *f.world, f.result);
     expectOnlyFailing(report, {"straight runs"});
     EXPECT_EQ(check(report, "straight runs")->violations, 4);
 }
@@ -144,7 +145,7 @@ TEST(VerifyRoute, RouteThroughObstacleIsCaught)
     // The same route file against a world with a sphere on the leg y = 100, z ∈ [0, 100] at x = 100.
     Scenario blocked = test::threeBendScenario({{SphereSpec{Eigen::Vector3d(100, 100, 50), 4.0}, "obstacles[0].sphere"}});
     const auto world = World::build(blocked);
-    const VerificationReport report = verifyRoute(blocked, *world, f.json);
+    const VerificationReport report = verifyRoute(blocked, *world, f.result);
     ASSERT_FALSE(check(report, "collision")->passed) << report.text();
     const RouteViolation *v = firstViolation(report, "collision");
     EXPECT_NEAR(v->actual, -6.0, 1e-6);  // centre-line through the sphere centre: −4 − 2
@@ -160,14 +161,14 @@ TEST(VerifyRoute, ClearanceIsNotDemandedOnPortLegs)
     Fixture f;
     Scenario scenario = test::threeBendScenario({{SphereSpec{Eigen::Vector3d(2, 0, 4.5), 2.0}, "obstacles[0].sphere"}});
     const auto world = World::build(scenario);
-    nlohmann::json json = test::routeJson(f.route, scenario, *world);
-    VerificationReport report = verifyRoute(scenario, *world, json);
+    RouteResult result = test::routeResult(f.route, scenario, *world);
+    VerificationReport report = verifyRoute(scenario, *world, result);
     EXPECT_TRUE(report.ok()) << report.text();
     // Move the sphere along the leg past s = 5: now the clearance rule applies.
     scenario.obstacles[0].shape = SphereSpec{Eigen::Vector3d(12, 0, 4.5), 2.0};
     const auto world2 = World::build(scenario);
-    json = test::routeJson(f.route, scenario, *world2);
-    report = verifyRoute(scenario, *world2, json);
+    result = test::routeResult(f.route, scenario, *world2);
+    report = verifyRoute(scenario, *world2, result);
     expectOnlyFailing(report, {"collision"});
     EXPECT_NEAR(firstViolation(report, "collision")->actual, 0.5, 1e-6);
 }
@@ -175,8 +176,8 @@ TEST(VerifyRoute, ClearanceIsNotDemandedOnPortLegs)
 TEST(VerifyRoute, LieInReportedLengthIsCaught)
 {
     Fixture f;
-    f.json["nominal"]["length"] = f.json["nominal"]["length"].get<double>() + 0.5;
-    const VerificationReport report = verifyRoute(f.scenario, *f.world, f.json);
+    f.nominal().length += 0.5;
+    const VerificationReport report = verifyRoute(f.scenario, *f.world, f.result);
     ASSERT_FALSE(check(report, "figures")->passed);
     const RouteViolation *v = firstViolation(report, "figures");
     EXPECT_EQ(v->where, "nominal.length");
@@ -190,10 +191,10 @@ TEST(VerifyRoute, CostBelowLengthPlusBendWeightIsCaught)
     Scenario scenario = f.scenario;
     scenario.routing.weights.segments = 10.0;
     const double length = f.route.length();
-    f.json["nominal"]["cost"] = length + 30.0;
-    EXPECT_TRUE(check(verifyRoute(scenario, *f.world, f.json), "figures")->passed);
-    f.json["nominal"]["cost"] = length + 25.0;  // above w_L·L, below w_L·L + w_N·bends
-    const VerificationReport report = verifyRoute(scenario, *f.world, f.json);
+    f.nominal().cost = length + 30.0;
+    EXPECT_TRUE(check(verifyRoute(scenario, *f.world, f.result), "figures")->passed);
+    f.nominal().cost = length + 25.0;  // above w_L·L, below w_L·L + w_N·bends
+    const VerificationReport report = verifyRoute(scenario, *f.world, f.result);
     expectOnlyFailing(report, {"figures"});
     const RouteViolation *v = firstViolation(report, "figures");
     ASSERT_NE(v, nullptr);
@@ -204,21 +205,33 @@ TEST(VerifyRoute, CostBelowLengthPlusBendWeightIsCaught)
 TEST(VerifyRoute, OtherLiesAreCaught)
 {
     Fixture f;
-    nlohmann::json lie = f.json;
-    lie["nominal"]["min_clearance"] = lie["nominal"]["min_clearance"].get<double>() + 1.0;
+    RouteResult lie = f.result;
+    test::nominalOf(lie).minClearance += 1.0;
     EXPECT_FALSE(check(verifyRoute(f.scenario, *f.world, lie), "figures")->passed);
-    lie = f.json;
-    lie["nominal"]["min_straight_length"] = 80.0;
+    lie = f.result;
+    test::nominalOf(lie).minStraightLength = 80.0;
     EXPECT_FALSE(check(verifyRoute(f.scenario, *f.world, lie), "figures")->passed);
-    lie = f.json;
-    lie["nominal"]["samples"][100]["position"][2] = 0.01;
+    lie = f.result;
+    test::nominalOf(lie).samples[100].position.z() = 0.01;
     EXPECT_FALSE(check(verifyRoute(f.scenario, *f.world, lie), "samples")->passed);
-    lie = f.json;
-    lie["nominal"]["segments"][1]["angle"] = lie["nominal"]["segments"][1]["angle"].get<double>() + 1e-3;
+    lie = f.result;
+    test::nominalOf(lie).segments[1].angle += 1e-3;
     EXPECT_FALSE(check(verifyRoute(f.scenario, *f.world, lie), "segments")->passed);
-    lie = f.json;
-    lie["status"] = "no_route";
+    lie = f.result;
+    lie.status = ResultStatus::NoRoute;
     EXPECT_FALSE(check(verifyRoute(f.scenario, *f.world, lie), "status")->passed);
+    lie = f.result;
+    lie.format = "flexroute-route/0";
+    EXPECT_FALSE(check(verifyRoute(f.scenario, *f.world, lie), "status")->passed);
+    lie = f.result;
+    test::nominalOf(lie).minBendRadius = kInfinity;  // null, "no arc": the route has three
+    EXPECT_EQ(firstViolation(verifyRoute(f.scenario, *f.world, lie), "figures")->where, "nominal.min_bend_radius");
+    lie = f.result;
+    test::nominalOf(lie).bends = 2;
+    EXPECT_EQ(firstViolation(verifyRoute(f.scenario, *f.world, lie), "figures")->where, "nominal.bends");
+    lie = f.result;
+    lie.components.front().nominal.reset();
+    EXPECT_EQ(firstViolation(verifyRoute(f.scenario, *f.world, lie), "status")->where, "nominal");
 }
 
 TEST(VerifyRoute, LeavingTheBoundsIsCaught)
@@ -227,67 +240,50 @@ TEST(VerifyRoute, LeavingTheBoundsIsCaught)
     Scenario scenario = f.scenario;
     scenario.bounds = Bounds{Eigen::Vector3d(-20, -20, -20), Eigen::Vector3d(90, 140, 140)};
     const auto world = World::build(scenario);
-    const VerificationReport report = verifyRoute(scenario, *world, test::routeJson(f.route, scenario, *world));
+    const VerificationReport report = verifyRoute(scenario, *world, test::routeResult(f.route, scenario, *world));
     expectOnlyFailing(report, {"bounds"});
     EXPECT_NEAR(firstViolation(report, "bounds")->actual, 10.0, 1e-9) << report.text();  // the legs at x = 100
-}
-
-TEST(VerifyRoute, MalformedFileThrowsNamingTheKey)
-{
-    Fixture f;
-    nlohmann::json broken = f.json;
-    broken["nominal"]["segments"][1].erase("radius");
-    try
-    {
-        verifyRoute(f.scenario, *f.world, broken);
-        FAIL() << "no exception";
-    }
-    catch (const InvalidArgument &error)
-    {
-        EXPECT_NE(std::string(error.what()).find("nominal.segments[1].radius"), std::string::npos) << error.what();
-    }
-    broken = f.json;
-    broken["nominal"]["samples"][3]["s"] = "x";
-    EXPECT_THROW(verifyRoute(f.scenario, *f.world, broken), InvalidArgument);
 }
 
 TEST(VerifyRoute, RefinedPartIsCheckedAgainstItsOwnSamples)
 {
     Fixture f;
     // A refined configuration equal to the nominal shape (a stiff rod without gravity), written honestly.
-    nlohmann::json samples = nlohmann::json::array();
+    RefinedResult refined;
     double minClearance = INFINITY;
     for (const CurveSample &s : f.route.sample(0.5))
     {
         const double clearance = f.world->distance(s.position) - f.scenario.component.radius;
         minClearance = std::min(minClearance, clearance);
-        samples.push_back({{"s", s.s}, {"position", test::vectorJson(s.position)}, {"tangent", test::vectorJson(s.tangent)},
-                           {"curvature", s.curvature}, {"clearance", clearance}});
+        refined.samples.push_back({s.s, s.position, s.tangent, s.curvature, clearance});
     }
     double polyline = 0.0;
-    for (std::size_t i = 1; i < samples.size(); ++i)
+    for (std::size_t i = 1; i < refined.samples.size(); ++i)
         polyline += (f.route.sample(0.5)[i].position - f.route.sample(0.5)[i - 1].position).norm();
-    f.json["refined"] = {{"length", polyline}, {"min_bend_radius", 20.0}, {"min_clearance", minClearance},
-                         {"feasible", true}, {"samples", samples}};
-    VerificationReport report = verifyRoute(f.scenario, *f.world, f.json);
+    refined.figures = {polyline, 20.0, minClearance, 0.0, true};
+    f.result.components.front().refined = refined;
+    VerificationReport report = verifyRoute(f.scenario, *f.world, f.result);
     EXPECT_TRUE(report.ok()) << report.text();
     ASSERT_NE(check(report, "refined"), nullptr);
 
-    nlohmann::json lie = f.json;
-    lie["refined"]["min_clearance"] = minClearance + 0.3;
+    RouteResult lie = f.result;
+    RefinedResult *lieRefined = &*lie.components.front().refined;
+    lieRefined->figures.minClearance = minClearance + 0.3;
     report = verifyRoute(f.scenario, *f.world, lie);
     expectOnlyFailing(report, {"refined"});
     EXPECT_EQ(firstViolation(report, "refined")->where, "refined.min_clearance");
 
-    lie = f.json;
-    lie["refined"]["min_bend_radius"] = 25.0;
-    lie["refined"]["feasible"] = false;
+    lie = f.result;
+    lieRefined = &*lie.components.front().refined;
+    lieRefined->figures.minBendRadius = 25.0;
+    lieRefined->figures.feasible = false;
     report = verifyRoute(f.scenario, *f.world, lie);
     EXPECT_EQ(check(report, "refined")->violations, 2) << report.text();
 
-    lie = f.json;
-    lie["refined"]["samples"][0]["position"] = {0.0, 0.0, -0.5};  // the rod's end left the start port
-    lie["refined"]["samples"][0]["clearance"] = f.world->distance(Eigen::Vector3d(0, 0, -0.5)) - 2.0;
+    lie = f.result;
+    lieRefined = &*lie.components.front().refined;
+    lieRefined->samples[0].position = Eigen::Vector3d(0.0, 0.0, -0.5);  // the rod's end left the start port
+    lieRefined->samples[0].clearance = f.world->distance(Eigen::Vector3d(0, 0, -0.5)) - 2.0;
     report = verifyRoute(f.scenario, *f.world, lie);
     EXPECT_FALSE(check(report, "refined")->passed);
 }

@@ -7,23 +7,21 @@
 #include <optional>
 #include <thread>
 
-#include <nlohmann/json.hpp>
-
 #include "Commands.h"
 #include "Options.h"
 #include "OutputDirectory.h"
 #include "Progress.h"
-#include "flexroute/result/RefinedJson.h"
-#include "flexroute/result/RouteJson.h"
-#include "flexroute/outputs/ClearanceProfiles.h"
+#include "flexroute/common/Errors.h"
 #include "flexroute/loop/FeedbackLoop.h"
+#include "flexroute/outputs/ClearanceProfiles.h"
+#include "flexroute/outputs/ReportWriter.h"
 #include "flexroute/planners/NominalRouter.h"
 #include "flexroute/planners/WorldEnvironment.h"
+#include "flexroute/result/RouteJsonWriter.h"
+#include "flexroute/result/RouteResultBuilder.h"
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
-#include "flexroute/common/Errors.h"
-#include "flexroute/outputs/ReportWriter.h"
 
 namespace flexroute::cli
 {
@@ -145,33 +143,11 @@ namespace flexroute::cli
                 routing.timeLimit = variables["time-limit"].as<double>();
         }
 
-        nlohmann::json statsJson(const Scenario &scenario, const RouterStats &stats, double prepareWorld,
-                                 double refine, double total)
-        {
-            return {{"strategy", toString(scenario.routing.strategy)},
-                    {"sweep", scenario.routing.sweep},
-                    {"heap_extractions", stats.heapExtractions},
-                    {"heap_size", stats.heapSize},
-                    {"roadmap_nodes", stats.roadmapNodes},
-                    {"edges_checked", stats.edgesChecked},
-                    {"colliding_extractions", stats.collidingExtractions},
-                    {"route_nodes", stats.routeNodes},
-                    {"exclusion_factor", stats.exclusionFactor},
-                    {"time",
-                     {{"prepare", prepareWorld + stats.prepareTime},
-                      {"sweep", stats.sweepTime},
-                      {"search", stats.searchTime},
-                      {"refine", refine},
-                      {"total", total}}}};
-        }
-
         /** What a route command produced: the router's answer and, when the loop ran, its result. */
         struct RoutingOutcome
         {
             RouterResult router;
             std::optional<RoutingLoopResult> loop;
-            double refineSeconds{0.0};
-            std::string note;
         };
 
         RoutingOutcome routeNominal(const Scenario &scenario, const std::shared_ptr<const World> &world,
@@ -213,10 +189,6 @@ namespace flexroute::cli
                 });
             RoutingOutcome outcome;
             outcome.router = loop.router;
-            outcome.refineSeconds = loop.timings.refine;
-            if (loop.status == LoopStatus::NominalOnly || loop.status == LoopStatus::NotAccepted ||
-                loop.status == LoopStatus::TimeLimit)
-                outcome.note = loop.message;
             outcome.loop = std::move(loop);
             return outcome;
         }
@@ -301,25 +273,16 @@ namespace flexroute::cli
             std::fprintf(stderr, "flexroute route: interrupted; nothing written\n");
             return 130;
         }
-        const RouterResult &result = outcome.router;
-
-        nlohmann::json out{{"format", "flexroute-route/1"},
-                           {"scenario", scenario.name},
-                           {"status", result.solved() ? "solved" : "no_route"},
-                           {"message", result.solved() ? outcome.note
-                                                       : std::string(toString(result.status)) + ": " + result.message}};
-        if (result.solved())
-            out["nominal"] = nominalJson(result.route, result.cost, scenario.component, *world);
-        if (outcome.loop && outcome.loop->refined)
-            out["refined"] = refinedJson(*outcome.loop);
-        out["stats"] = statsJson(scenario, result.stats, prepareWorld, outcome.refineSeconds, progress.elapsed());
+        const RoutingLoopResult *loop = outcome.loop ? &*outcome.loop : nullptr;
+        const RouteResult result =
+            buildRouteResult(scenario, *world, outcome.router, loop, RunTimes{prepareWorld, progress.elapsed()});
 
         OutputDirectory directory((*variables)["output"].as<std::string>());
-        directory.add("route.json", out.dump(2) + "\n");
+        directory.add("route.json", writeRouteJson(result));
         if (result.solved())
         {
             progress.stage("writing", "bend table, meshes, plots, viewer, report");
-            for (auto &[name, contents] : engineerOutputs(scenario, *world, out))
+            for (auto &[name, contents] : engineerOutputs(scenario, *world, result))
                 directory.add(name, std::move(contents));
         }
         if (outcome.loop && outcome.loop->refined)

@@ -1,9 +1,5 @@
-// flexroute verify SCENARIO ROUTE.json: an independent check of a result (tools/writers RouteVerifier).
+// flexroute verify SCENARIO ROUTE.json: an independent check of a result (result/ RouteVerifier).
 #include <cstdio>
-#include <fstream>
-#include <sstream>
-
-#include <nlohmann/json.hpp>
 
 #include "Commands.h"
 #include "Options.h"
@@ -11,31 +7,12 @@
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
+#include "flexroute/result/RouteJsonReader.h"
 #include "flexroute/result/RouteVerifier.h"
 
 namespace flexroute::cli
 {
     namespace po = boost::program_options;
-
-    namespace
-    {
-        nlohmann::json readJsonFile(const std::string &path)
-        {
-            std::ifstream in(path, std::ios::binary);
-            if (!in)
-                throw InvalidArgument(path + ": cannot open the route file");
-            std::ostringstream text;
-            text << in.rdbuf();
-            try
-            {
-                return nlohmann::json::parse(text.str());
-            }
-            catch (const nlohmann::json::exception &error)
-            {
-                throw InvalidArgument(path + ": not valid JSON: " + error.what());
-            }
-        }
-    }  // namespace
 
     int runVerify(const std::vector<std::string> &args)
     {
@@ -56,7 +33,7 @@ namespace flexroute::cli
             const Scenario scenario = readScenario((*variables)["scenario"].as<std::string>());
             const auto world = World::build(scenario, WorldOptions{},
                                             [&](const std::string &stage, double done) { progress.fraction(stage, done); });
-            const nlohmann::json route = readJsonFile(routePath);
+            const RouteResult route = readRouteFile(routePath);
             progress.stage("verifying", routePath);
             const VerificationReport report = verifyRoute(scenario, *world, route);
             std::fputs(report.text().c_str(), stdout);

@@ -8,7 +8,7 @@
 
 #include <Eigen/Core>
 
-#include "flexroute/result/Centreline.h"
+#include "flexroute/result/SampledConfiguration.h"
 
 namespace flexroute
 {
@@ -28,7 +28,7 @@ namespace flexroute
         tube does not twist, and flat end caps (separate vertices with axial normals).
         \throws InvalidArgument if fewer than two samples, a tangent is zero or not finite, radius is
         not finite and > 0, or sides < 3. */
-    TubeMesh makeTubeMesh(const Configuration &configuration, double radius, int sides = 16);
+    TubeMesh makeTubeMesh(const SampledConfiguration &configuration, double radius, int sides = 16);
 
     /** \brief A binary STL of all \e meshes (80-byte header, triangle count, 50 bytes per facet
         with its face normal). \throws InvalidArgument if the meshes hold more than 2^32 − 1 triangles. */

@@ -7,7 +7,7 @@
 
 #include "flexroute/scenarios/Scenario.h"
 #include "flexroute/scenarios/World.h"
-#include "flexroute/result/Centreline.h"
+#include "flexroute/result/SampledConfiguration.h"
 
 namespace flexroute
 {
@@ -38,7 +38,7 @@ namespace flexroute
         and set the status to "error".
         \throws InvalidArgument if three.js cannot be read (the message names the path and the Debian
         package libjs-three), a configuration has fewer than 2 samples, or maxTriangles < 100. */
-    std::string viewerHtml(const Scenario &scenario, const World &world, const std::vector<Configuration> &configurations,
+    std::string viewerHtml(const Scenario &scenario, const World &world, const std::vector<SampledConfiguration> &configurations,
                            const ViewerOptions &options = {});
 
     /** \brief A decimated indexed triangle surface (exposed for testing). */

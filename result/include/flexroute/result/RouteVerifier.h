@@ -4,8 +4,7 @@
 #include <string>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
+#include "flexroute/result/RouteResult.h"
 #include "flexroute/scenarios/Scenario.h"
 #include "flexroute/scenarios/World.h"
 
@@ -60,25 +59,27 @@ namespace flexroute
         std::string text() const;
     };
 
-    /** \brief Independently checks a route.json object (docs/route.md) against its scenario and
-        world, trusting nothing the router computed: the geometry is rebuilt from
-        `nominal.segments` alone. Checks: each segment self-consistent (arc start/end on the circle,
-        in the plane of the unit normal, end = start turned by angle, length = radius·angle; line
-        length = |end − start|), ports (position and tangent), C¹ continuity at every joint, every
-        arc radius one of component.bend_radii and >= min_bend_radius, the straight rules (interior
-        runs >= l_min, first/last >= l_min / 2, consecutive lines merged), collision freedom by
-        sampling every VerificationTolerances::sampleStep against World::distance (exact): clearance
+    /** \brief Independently checks a route result (read from route.json by readRouteJson(), or as
+        built by buildRouteResult() before it is written: the same values either way) against its
+        scenario and world, trusting nothing the router computed: the geometry is rebuilt from the
+        keys `nominal.segments` holds alone (tangents derived again, NominalResult::segments). Checks:
+        the format `flexroute-route/1`, status `solved` and a nominal part; each segment
+        self-consistent (arc start/end on the circle, in the plane of the unit normal, end = start
+        turned by angle, length = radius·angle; line length = |end − start|), ports (position and
+        tangent), C¹ continuity at every joint, every arc radius one of component.bend_radii and
+        >= min_bend_radius, the straight rules (interior runs >= l_min, first/last >= l_min / 2,
+        consecutive lines merged), collision freedom by sampling every
+        VerificationTolerances::sampleStep against World::distance (exact): clearance
         >= component.clearance, and >= 0 on the first and last l_min / 2 (the port legs), the
         centre-line inside World::bounds(), and the reported figures (length, min_bend_radius,
         min_straight_length, min_clearance, bends, the samples' s, positions, tangents and
         clearances; for `refined`: its samples' clearances, min_clearance, min_bend_radius, length,
-        end positions and `feasible`) equal to the recomputed ones; `nominal.cost` at least
-        w_L·length + w_N·bends with the scenario's weights (Eq. 12 without its clearance term, N the
-        number of bends as docs/router.md reads it).
-        \throws InvalidArgument naming the key when the JSON lacks a required key or holds a value of
-        the wrong type (a structurally broken file, not a broken route), or when a tolerance is not
-        positive. A route with status other than "solved" is reported as a violation. */
-    VerificationReport verifyRoute(const Scenario &scenario, const World &world, const nlohmann::json &routeJson,
+        end positions and `feasible`) equal to the recomputed ones (+inf standing for null);
+        `nominal.cost` at least w_L·length + w_N·bends with the scenario's weights (Eq. 12 without its
+        clearance term, N the number of bends as docs/router.md reads it). A structurally broken file
+        is the reader's to reject (readRouteJson() names the key).
+        \throws InvalidArgument when a tolerance is not positive. */
+    VerificationReport verifyRoute(const Scenario &scenario, const World &world, const RouteResult &route,
                                    const VerificationTolerances &tolerances = {});
 }  // namespace flexroute
 

@@ -1,0 +1,336 @@
+#include "flexroute/result/RouteJsonReader.h"
+
+#include <cmath>
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include <nlohmann/json.hpp>
+
+#include "AsWritten.h"
+#include "flexroute/common/Errors.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        using nlohmann::json;
+
+        /** \e value as JSON text, cut short for a message. */
+        std::string excerpt(const json &value)
+        {
+            constexpr std::size_t kLongest = 60;
+            std::string text = value.dump();
+            if (text.size() > kLongest)
+                text = text.substr(0, kLongest) + "...";
+            return text;
+        }
+
+        /** A JSON object and its key path in the document ("" for the root), for messages that name the key. */
+        class Node
+        {
+        public:
+            Node(const json &value, std::string path) : value_(value), path_(std::move(path))
+            {
+                if (!value_.is_object())
+                    throw InvalidArgument(path_.empty() ? std::string("route: not a JSON object")
+                                                        : path_ + ": must be an object, got " + excerpt(value_));
+            }
+
+            bool has(const std::string &key) const
+            {
+                const auto found = value_.find(key);
+                return found != value_.end() && !found->is_null();
+            }
+
+            Node object(const std::string &key) const { return Node(member(key), pathOf(key)); }
+
+            /** The objects of the array at \e key, each with its path "key[i]". */
+            std::vector<Node> objects(const std::string &key) const
+            {
+                const json &array = arrayAt(key);
+                std::vector<Node> out;
+                out.reserve(array.size());
+                for (std::size_t i = 0; i < array.size(); ++i)
+                    out.emplace_back(array[i], pathOf(key) + "[" + std::to_string(i) + "]");
+                return out;
+            }
+
+            /** A number, or null for a non-finite value (+inf). */
+            double real(const std::string &key) const
+            {
+                const json &value = member(key);
+                if (value.is_null())
+                    return std::numeric_limits<double>::infinity();
+                if (!value.is_number())
+                    throw InvalidArgument(pathOf(key) + ": must be a number or null, got " + excerpt(value));
+                return value.get<double>();
+            }
+
+            /** A finite number (geometry). */
+            double finite(const std::string &key) const
+            {
+                const json &value = member(key);
+                if (!value.is_number() || !std::isfinite(value.get<double>()))
+                    throw InvalidArgument(pathOf(key) + ": must be a finite number, got " + excerpt(value));
+                return value.get<double>();
+            }
+
+            Eigen::Vector3d vector(const std::string &key) const
+            {
+                const json &value = member(key);
+                bool ok = value.is_array() && value.size() == 3;
+                for (std::size_t i = 0; ok && i < 3; ++i)
+                    ok = value[i].is_number() && std::isfinite(value[i].get<double>());
+                if (!ok)
+                    throw InvalidArgument(pathOf(key) + ": must be [x, y, z] of finite numbers, got " + excerpt(value));
+                return {value[0].get<double>(), value[1].get<double>(), value[2].get<double>()};
+            }
+
+            std::string string(const std::string &key) const
+            {
+                const json &value = member(key);
+                if (!value.is_string())
+                    throw InvalidArgument(pathOf(key) + ": must be a string, got " + excerpt(value));
+                return value.get<std::string>();
+            }
+
+            bool boolean(const std::string &key) const
+            {
+                const json &value = member(key);
+                if (!value.is_boolean())
+                    throw InvalidArgument(pathOf(key) + ": must be true or false, got " + excerpt(value));
+                return value.get<bool>();
+            }
+
+            int integer(const std::string &key) const
+            {
+                const json &value = member(key);
+                const bool fits = value.is_number_unsigned()
+                                      ? value.get<std::uint64_t>() <= static_cast<std::uint64_t>(std::numeric_limits<int>::max())
+                                      : value.is_number_integer() && value.get<std::int64_t>() >= std::numeric_limits<int>::min();
+                if (!fits)
+                    throw InvalidArgument(pathOf(key) + ": must be an integer, got " + excerpt(value));
+                return value.get<int>();
+            }
+
+            std::uint64_t count(const std::string &key) const
+            {
+                const json &value = member(key);
+                if (!value.is_number_unsigned())
+                    throw InvalidArgument(pathOf(key) + ": must be a non-negative integer, got " + excerpt(value));
+                return value.get<std::uint64_t>();
+            }
+
+            const json &arrayAt(const std::string &key) const
+            {
+                const json &value = member(key);
+                if (!value.is_array())
+                    throw InvalidArgument(pathOf(key) + ": must be an array, got " + excerpt(value));
+                return value;
+            }
+
+            std::string pathOf(const std::string &key) const { return path_.empty() ? key : path_ + "." + key; }
+
+        private:
+            const json &member(const std::string &key) const
+            {
+                const auto found = value_.find(key);
+                if (found == value_.end())
+                    throw InvalidArgument(pathOf(key) + ": missing");
+                return *found;
+            }
+
+            const json &value_;
+            std::string path_;
+        };
+
+        CurvePiece segmentFrom(const Node &item)
+        {
+            const std::string type = item.string("type");
+            if (type == "line")
+                return detail::lineAsWritten(item.vector("start"), item.vector("end"), item.finite("length"));
+            if (type == "arc")
+                return detail::arcAsWritten(item.vector("start"), item.vector("end"), item.vector("center"),
+                                            item.vector("normal"), item.finite("radius"), item.finite("angle"),
+                                            item.finite("length"));
+            throw InvalidArgument(item.pathOf("type") + ": must be \"line\" or \"arc\", got \"" + type + "\"");
+        }
+
+        ConfigurationSample sampleFrom(const Node &item, bool withCurvature)
+        {
+            ConfigurationSample sample;
+            sample.s = item.finite("s");
+            sample.position = item.vector("position");
+            sample.tangent = item.vector("tangent");
+            sample.clearance = item.real("clearance");
+            if (withCurvature)
+                sample.curvature = item.finite("curvature");
+            return sample;
+        }
+
+        NominalResult nominalFrom(const Node &node)
+        {
+            NominalResult nominal;
+            for (const Node &item : node.objects("segments"))
+                nominal.segments.push_back(segmentFrom(item));
+            for (const Node &item : node.objects("samples"))
+            {
+                ConfigurationSample sample = sampleFrom(item, false);
+                sample.curvature = detail::curvatureAt(nominal.segments, sample.s);
+                nominal.samples.push_back(sample);
+            }
+            nominal.length = node.real("length");
+            nominal.cost = node.real("cost");
+            nominal.minBendRadius = node.real("min_bend_radius");
+            nominal.minStraightLength = node.real("min_straight_length");
+            nominal.minClearance = node.real("min_clearance");
+            nominal.bends = node.integer("bends");
+            return nominal;
+        }
+
+        LoopWeights weightsFrom(const Node &node)
+        {
+            return {node.real("length"), node.real("clearance"), node.real("segments"), node.real("bend")};
+        }
+
+        RefinedResult::Figures figuresFrom(const Node &node)
+        {
+            return {node.real("length"), node.real("min_bend_radius"), node.real("min_clearance"),
+                    node.real("contact_energy"), node.boolean("feasible")};
+        }
+
+        LoopIterationRecord iterationFrom(const Node &node)
+        {
+            LoopIterationRecord r;
+            r.index = node.integer("index");
+            r.weights = weightsFrom(node.object("weights"));
+            r.routerStatus = node.string("router_status");
+            r.nominalLength = node.real("nominal_length");
+            r.nominalCost = node.real("nominal_cost");
+            r.nominalMinClearance = node.real("nominal_min_clearance");
+            r.minClearanceBefore = node.real("min_clearance_before");
+            r.minClearance = node.real("min_clearance");
+            r.minBendRadius = node.real("min_bend_radius");
+            r.contactEnergy = node.real("contact_energy");
+            r.feasible = node.boolean("feasible");
+            r.acceptable = node.boolean("acceptable");
+            r.keptStart = node.boolean("kept_start");
+            r.optimizerMinClearance = node.real("optimizer_min_clearance");
+            r.objectiveBefore = node.real("objective_before");
+            r.optimizerObjective = node.real("optimizer_objective");
+            r.action = node.string("action");
+            r.evaluations = node.integer("evaluations");
+            r.innerSolves = node.integer("inner_solves");
+            const Node time = node.object("time");
+            r.routeSeconds = time.real("route");
+            r.refineSeconds = time.real("refine");
+            return r;
+        }
+
+        RefinedResult refinedFrom(const Node &node)
+        {
+            RefinedResult refined;
+            const Node design = node.object("design");
+            refined.design = {design.real("length_scale"), design.real("twist_start"), design.real("twist_goal")};
+            refined.figures = figuresFrom(node);
+            refined.feedbackIterations = node.integer("feedback_iterations");
+            for (const Node &item : node.objects("samples"))
+                refined.samples.push_back(sampleFrom(item, true));
+            refined.status = node.string("status");
+            refined.message = node.string("message");
+            refined.optimizer = node.string("optimizer");
+            refined.objective = node.real("objective");
+            refined.weights = weightsFrom(node.object("weights"));
+            refined.before = figuresFrom(node.object("before"));
+            for (const Node &item : node.objects("iterations"))
+                refined.iterations.push_back(iterationFrom(item));
+            return refined;
+        }
+
+        RouteStats statsFrom(const Node &node)
+        {
+            RouteStats stats;
+            const std::string strategy = node.string("strategy");
+            const std::optional<SearchStrategy> parsed = parseSearchStrategy(strategy);
+            if (!parsed)
+                throw InvalidArgument(node.pathOf("strategy") + ": unknown strategy \"" + strategy + "\"");
+            stats.strategy = *parsed;
+            stats.sweep = node.boolean("sweep");
+            stats.heapExtractions = node.count("heap_extractions");
+            stats.heapSize = node.count("heap_size");
+            stats.roadmapNodes = node.count("roadmap_nodes");
+            stats.edgesChecked = node.count("edges_checked");
+            stats.collidingExtractions = node.count("colliding_extractions");
+            stats.routeNodes = node.count("route_nodes");
+            stats.exclusionFactor = node.real("exclusion_factor");
+            const Node time = node.object("time");
+            stats.time = {time.real("prepare"), time.real("sweep"), time.real("search"), time.real("refine"),
+                          time.real("total")};
+            return stats;
+        }
+
+        ResultStatus statusFrom(const Node &root)
+        {
+            const std::string status = root.string("status");
+            for (ResultStatus known : {ResultStatus::Solved, ResultStatus::NoRoute, ResultStatus::Error})
+                if (status == toString(known))
+                    return known;
+            throw InvalidArgument("status: must be \"solved\", \"no_route\" or \"error\", got \"" + status + "\"");
+        }
+
+        /** The `flexroute-route/1` layout: the one component's parts at the top level. */
+        RouteResult resultFrom(const Node &root)
+        {
+            RouteResult result;
+            result.format = root.string("format");
+            if (result.format == "flexroute-route/2")
+                throw InvalidArgument("format: flexroute-route/2 is not read by this version of flexroute");
+            result.scenario = root.string("scenario");
+            result.status = statusFrom(root);
+            result.message = root.string("message");
+            ComponentResult component;
+            component.name = result.scenario;
+            component.status = result.status;
+            component.message = result.message;
+            if (root.has("nominal"))
+                component.nominal = nominalFrom(root.object("nominal"));
+            if (root.has("refined"))
+                component.refined = refinedFrom(root.object("refined"));
+            component.stats = statsFrom(root.object("stats"));
+            result.components.push_back(std::move(component));
+            return result;
+        }
+    }  // namespace
+
+    RouteResult readRouteJson(const std::string &text)
+    {
+        json document;
+        try
+        {
+            document = json::parse(text);
+        }
+        catch (const json::exception &error)
+        {
+            throw InvalidArgument(std::string("not valid JSON: ") + error.what());
+        }
+        return resultFrom(Node(document, ""));
+    }
+
+    RouteResult readRouteFile(const std::string &path)
+    {
+        std::ifstream in(path, std::ios::binary);
+        if (!in)
+            throw InvalidArgument(path + ": cannot open the route file");
+        std::ostringstream text;
+        text << in.rdbuf();
+        try
+        {
+            return readRouteJson(text.str());
+        }
+        catch (const InvalidArgument &error)
+        {
+            throw InvalidArgument(path + ": " + error.what());
+        }
+    }
+}  // namespace flexroute
