@@ -120,23 +120,23 @@ namespace flexroute::scenes
         {
             SceneCorridor corridor;
             corridor.name = design.name;
-            corridor.centreline = layout::filletedCentreline(design.corners, layout::minBendRadius, 2.0);
+            corridor.centerLine = layout::filletedCenterLine(design.corners, layout::minBendRadius, 2.0);
             corridor.requiredClearance = design.requiredClearance;
             corridor.clearance = corridorCap;
             double total = 0.0;
-            for (std::size_t i = 1; i < corridor.centreline.size(); ++i)
-                total += (corridor.centreline[i] - corridor.centreline[i - 1]).norm();
-            const TriangleSoup near = trianglesNear(mesh, corridor.centreline, corridorCap);
+            for (std::size_t i = 1; i < corridor.centerLine.size(); ++i)
+                total += (corridor.centerLine[i] - corridor.centerLine[i - 1]).norm();
+            const TriangleSoup near = trianglesNear(mesh, corridor.centerLine, corridorCap);
             double travelled = 0.0;
-            for (std::size_t i = 1; i < corridor.centreline.size(); ++i)
+            for (std::size_t i = 1; i < corridor.centerLine.size(); ++i)
             {
                 const double before = travelled;
-                travelled += (corridor.centreline[i] - corridor.centreline[i - 1]).norm();
+                travelled += (corridor.centerLine[i] - corridor.centerLine[i - 1]).norm();
                 if (before < layout::minStraightLength || travelled > total - layout::minStraightLength)
                     continue;  // the port legs are checked with the ports
                 corridor.clearance = std::min(corridor.clearance,
-                                              segmentSoupDistance(near, corridor.centreline[i - 1],
-                                                                  corridor.centreline[i], corridorCap));
+                                              segmentSoupDistance(near, corridor.centerLine[i - 1],
+                                                                  corridor.centerLine[i], corridorCap));
             }
             return corridor;
         }

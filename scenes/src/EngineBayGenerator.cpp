@@ -66,7 +66,7 @@ namespace flexroute::scenes
       : tessellation_(EngineBayTessellation::of(options.detail)), random_(options.seed), builder_(soup_)
     {
         for (const layout::CorridorDesign &design : layout::corridorDesigns())
-            corridorPaths_.push_back(layout::filletedCentreline(design.corners, layout::minBendRadius, keepOutStep));
+            corridorPaths_.push_back(layout::filletedCenterLine(design.corners, layout::minBendRadius, keepOutStep));
 
         solids_ = {boxOf({250, -192, 120}, {718, 192, 700}),     // block, head, cover, coils, oil pan
                    boxOf({290, -325, 530}, {720, -160, 705}),    // intake plenum and runners

@@ -84,7 +84,7 @@ namespace flexroute::scenes
         /** \brief The centre-line through \e corners with every interior corner replaced by an arc of
             \e radius (C1, like the router's construction segments), sampled at most \e step apart.
             The caller keeps every leg long enough for its tangent lengths. */
-        inline std::vector<Eigen::Vector3d> filletedCentreline(const std::vector<Eigen::Vector3d> &corners,
+        inline std::vector<Eigen::Vector3d> filletedCenterLine(const std::vector<Eigen::Vector3d> &corners,
                                                                double radius, double step)
         {
             std::vector<Eigen::Vector3d> points{corners.front()};

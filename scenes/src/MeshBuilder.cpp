@@ -128,24 +128,24 @@ namespace flexroute::scenes
         revolve(base, axis, {{0.0, 0.0}, {radius, 0.0}, {radius, length}, {0.0, length}}, segments);
     }
 
-    void MeshBuilder::tube(const std::vector<Eigen::Vector3d> &centreline, double radius, int sides, bool capped)
+    void MeshBuilder::tube(const std::vector<Eigen::Vector3d> &centerLine, double radius, int sides, bool capped)
     {
         requirePositive(radius, "tube radius");
         if (sides < 3)
             throw InvalidArgument("tube needs at least 3 sides, got " + std::to_string(sides));
-        if (centreline.size() < 2)
-            throw InvalidArgument("tube centre-line needs at least 2 points, got " + std::to_string(centreline.size()));
-        const std::size_t n = centreline.size();
+        if (centerLine.size() < 2)
+            throw InvalidArgument("tube centre-line needs at least 2 points, got " + std::to_string(centerLine.size()));
+        const std::size_t n = centerLine.size();
         for (std::size_t i = 1; i < n; ++i)
-            if (!((centreline[i] - centreline[i - 1]).norm() > 1e-9))
+            if (!((centerLine[i] - centerLine[i - 1]).norm() > 1e-9))
                 throw InvalidArgument("tube centre-line points " + std::to_string(i - 1) + " and " +
                                       std::to_string(i) + " coincide");
 
         std::vector<Eigen::Vector3d> tangents(n);
         for (std::size_t i = 0; i < n; ++i)
         {
-            const Eigen::Vector3d &before = centreline[i == 0 ? 0 : i - 1];
-            const Eigen::Vector3d &after = centreline[i + 1 == n ? n - 1 : i + 1];
+            const Eigen::Vector3d &before = centerLine[i == 0 ? 0 : i - 1];
+            const Eigen::Vector3d &after = centerLine[i + 1 == n ? n - 1 : i + 1];
             tangents[i] = (after - before).normalized();
         }
 
@@ -155,7 +155,7 @@ namespace flexroute::scenes
             const Eigen::Vector3d binormal = tangents[i].cross(normal);
             out.resize(cosines.size());
             for (std::size_t k = 0; k < cosines.size(); ++k)
-                out[k] = centreline[i] + radius * (cosines[k] * normal + sines[k] * binormal);
+                out[k] = centerLine[i] + radius * (cosines[k] * normal + sines[k] * binormal);
         };
 
         // Double-reflection rotation-minimising frames (Wang, Juettler, Zheng, Liu 2008).
@@ -164,10 +164,10 @@ namespace flexroute::scenes
         ring(0, normal, previous);
         if (capped)
             for (std::size_t k = 0; k < static_cast<std::size_t>(sides); ++k)
-                soup_.addTriangle(centreline[0], previous[k + 1], previous[k]);
+                soup_.addTriangle(centerLine[0], previous[k + 1], previous[k]);
         for (std::size_t i = 1; i < n; ++i)
         {
-            const Eigen::Vector3d v1 = centreline[i] - centreline[i - 1];
+            const Eigen::Vector3d v1 = centerLine[i] - centerLine[i - 1];
             const double c1 = v1.squaredNorm();
             const Eigen::Vector3d reflectedNormal = normal - (2.0 / c1) * v1.dot(normal) * v1;
             const Eigen::Vector3d reflectedTangent = tangents[i - 1] - (2.0 / c1) * v1.dot(tangents[i - 1]) * v1;
@@ -183,7 +183,7 @@ namespace flexroute::scenes
         }
         if (capped)
             for (std::size_t k = 0; k < static_cast<std::size_t>(sides); ++k)
-                soup_.addTriangle(centreline[n - 1], previous[k], previous[k + 1]);
+                soup_.addTriangle(centerLine[n - 1], previous[k], previous[k + 1]);
     }
 
     void MeshBuilder::zigzagStrip(const Eigen::Vector3d &origin, const Eigen::Vector3d &along,

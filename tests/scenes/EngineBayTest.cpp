@@ -382,7 +382,7 @@ TEST_F(FullEngineBay, FreeCorridorsJoinThePortsWithTheHoseRules)
     for (std::size_t index = 0; index < scene_->corridors.size(); ++index)
     {
         const auto &corridor = scene_->corridors[index];
-        const std::vector<Eigen::Vector3d> &c = corridor.centreline;
+        const std::vector<Eigen::Vector3d> &c = corridor.centerLine;
         ASSERT_GE(c.size(), 3u) << corridor.name;
         EXPECT_LT((c.front() - scene_->start.position).norm(), 1e-9) << corridor.name;
         EXPECT_LT((c.back() - scene_->goal.position).norm(), 1e-9) << corridor.name;
@@ -424,10 +424,10 @@ TEST_F(FullEngineBay, FreeCorridorsJoinThePortsWithTheHoseRules)
         for (std::size_t j = i + 1; j < scene_->corridors.size(); ++j)
         {
             double apart = 0.0;
-            for (const Eigen::Vector3d &p : scene_->corridors[i].centreline)
+            for (const Eigen::Vector3d &p : scene_->corridors[i].centerLine)
             {
                 double nearest = 1e9;
-                for (const Eigen::Vector3d &q : scene_->corridors[j].centreline)
+                for (const Eigen::Vector3d &q : scene_->corridors[j].centerLine)
                     nearest = std::min(nearest, (p - q).norm());
                 apart = std::max(apart, nearest);
             }

@@ -56,7 +56,7 @@ namespace flexroute::scenes
         /** \brief What the corridor is ("one bend, above the coolant pipe", ...). */
         std::string name;
         /** \brief The centre-line, sampled at most 2 mm apart, from the start port to the goal port. */
-        std::vector<Eigen::Vector3d> centreline;
+        std::vector<Eigen::Vector3d> centerLine;
         /** \brief The centre-line distance to the mesh demanded beyond the port legs [mm] (hose radius + 2). */
         double requiredClearance{0.0};
         /** \brief The measured centre-line distance to the nearest triangle beyond the port legs (the first

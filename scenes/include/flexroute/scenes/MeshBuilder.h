@@ -61,11 +61,11 @@ namespace flexroute::scenes
         void cylinder(const Eigen::Vector3d &base, const Eigen::Vector3d &axis, double radius, double length,
                       int segments);
 
-        /** \brief A tube of \e radius with \e sides facets swept along the polyline \e centreline
+        /** \brief A tube of \e radius with \e sides facets swept along the polyline \e centerLine
             (rotation-minimising frames, so it does not twist), closed with flat end caps if \e capped.
             \throws flexroute::InvalidArgument for fewer than 2 points, coincident consecutive points,
             fewer than 3 sides or a non-positive radius. */
-        void tube(const std::vector<Eigen::Vector3d> &centreline, double radius, int sides, bool capped);
+        void tube(const std::vector<Eigen::Vector3d> &centerLine, double radius, int sides, bool capped);
 
         /** \brief A corrugated fin strip: a zigzag surface that starts at \e origin, advances along
             \e along for \e length in half-waves of \e pitch / 2, alternates between heights 0 and
