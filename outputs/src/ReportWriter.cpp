@@ -21,15 +21,15 @@ namespace flexroute
         const char *const kNone = "—";
 
         /** A figure route.json holds as a number (fixed, 3 decimals; "inf" where it is infinite). */
-        std::string number(double value, const char *unit = "")
+        std::string figureText(double value, const char *unit = "")
         {
             return fixed(value, 3) + unit;
         }
 
         /** A figure route.json holds as null when it is not finite ("—"). */
-        std::string nullable(double value, const char *unit = "")
+        std::string nullableText(double value, const char *unit = "")
         {
-            return std::isfinite(value) ? number(value, unit) : kNone;
+            return std::isfinite(value) ? figureText(value, unit) : kNone;
         }
 
         std::string yesNo(bool value)
@@ -66,17 +66,17 @@ namespace flexroute
                 out << '\n';
             };
             const RefinedResult::Figures q = r ? r->figures : RefinedResult::Figures{};
-            row("length", number(n.length, " mm"), number(q.length, " mm"));
+            row("length", figureText(n.length, " mm"), figureText(q.length, " mm"));
             row("bends", std::to_string(n.bends), kNone);
-            row("min bend radius", nullable(n.minBendRadius, " mm"), nullable(q.minBendRadius, " mm"));
-            row("min straight (ends doubled)", nullable(n.minStraightLength, " mm"), kNone);
-            row("min clearance", number(n.minClearance, " mm"), nullable(q.minClearance, " mm"));
-            row("cost (Eq. 12)", number(n.cost), kNone);
+            row("min bend radius", nullableText(n.minBendRadius, " mm"), nullableText(q.minBendRadius, " mm"));
+            row("min straight (ends doubled)", nullableText(n.minStraightLength, " mm"), kNone);
+            row("min clearance", figureText(n.minClearance, " mm"), nullableText(q.minClearance, " mm"));
+            row("cost (Eq. 12)", figureText(n.cost), kNone);
             if (r)
             {
                 row("feasible", kNone, yesNo(q.feasible));
                 row("feedback iterations", kNone, std::to_string(r->feedbackIterations));
-                row("contact energy", kNone, number(q.contactEnergy));
+                row("contact energy", kNone, figureText(q.contactEnergy));
             }
             out << '\n';
         }
