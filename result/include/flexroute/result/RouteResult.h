@@ -26,6 +26,7 @@ namespace flexroute
         std::string message;
         std::vector<ComponentResult> components;
 
+        /** \brief status == Solved. */
         bool solved() const { return status == ResultStatus::Solved; }
     };
 }  // namespace flexroute
