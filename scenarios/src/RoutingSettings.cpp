@@ -1,0 +1,86 @@
+#include "flexroute/scenarios/RoutingSettings.h"
+
+#include <cmath>
+
+#include "flexroute/common/Constants.h"
+
+namespace flexroute
+{
+    namespace
+    {
+        struct StrategyName
+        {
+            SearchStrategy strategy;
+            const char *name;
+        };
+        constexpr StrategyName kStrategyNames[] = {{SearchStrategy::Dijkstra, "dijkstra"},
+                                                   {SearchStrategy::BiDijkstra, "bidijkstra"},
+                                                   {SearchStrategy::AStarEuclid, "astar-euclid"},
+                                                   {SearchStrategy::AStarSweep, "astar-sweep"},
+                                                   {SearchStrategy::BiAStar, "bi-astar"}};
+
+        void requirePositiveSetting(double value, const char *key)
+        {
+            if (!std::isfinite(value) || value <= 0.0)
+                throw RoutingSettingError(key, formatNumber(value), "must be finite and > 0");
+        }
+
+        void requireNonNegativeSetting(double value, const char *key)
+        {
+            if (!std::isfinite(value) || value < 0.0)
+                throw RoutingSettingError(key, formatNumber(value), "must be finite and >= 0");
+        }
+    }  // namespace
+
+    std::optional<SearchStrategy> parseSearchStrategy(const std::string &name)
+    {
+        for (const auto &entry : kStrategyNames)
+            if (name == entry.name)
+                return entry.strategy;
+        return std::nullopt;
+    }
+
+    const char *toString(SearchStrategy strategy)
+    {
+        for (const auto &entry : kStrategyNames)
+            if (strategy == entry.strategy)
+                return entry.name;
+        return "unknown";
+    }
+
+    std::string searchStrategyNames(const std::string &separator)
+    {
+        std::string names;
+        for (const auto &entry : kStrategyNames)
+            names += (names.empty() ? "" : separator) + entry.name;
+        return names;
+    }
+
+    RoutingSettingError::RoutingSettingError(std::string key, const std::string &value, const std::string &requirement)
+      : InvalidArgument("routing setting " + key + " = " + value + " " + requirement)
+      , key_(std::move(key))
+      , problem_(requirement + ", got " + value)
+    {
+    }
+
+    void RoutingSettings::validate() const
+    {
+        requirePositiveSetting(gridSpacing, "grid_spacing");
+        if (directionResolution < 1 || directionResolution > 16)
+            throw RoutingSettingError("direction_resolution", std::to_string(directionResolution), "must be in [1, 16]");
+        requireNonNegativeSetting(weights.length, "weights.length");
+        requireNonNegativeSetting(weights.clearance, "weights.clearance");
+        requireNonNegativeSetting(weights.segments, "weights.segments");
+        requirePositiveSetting(timeLimit, "time_limit");
+        requireNonNegativeSetting(exclusionStart, "exclusion_start");
+        requirePositiveSetting(exclusionStep, "exclusion_step");
+        requireNonNegativeSetting(portReach, "port_reach");
+        if (!std::isfinite(portAngle) || portAngle < 0.0 || portAngle > kPi)
+            throw RoutingSettingError("port_angle", formatNumber(portAngle), "must be in [0, pi]");
+        requireNonNegativeSetting(clearanceStep, "clearance_step");
+        if (memoryLimit == 0)
+            throw RoutingSettingError("memory_limit", "0", "must be > 0");
+        if (threads < 1)
+            throw RoutingSettingError("threads", std::to_string(threads), "must be >= 1");
+    }
+}  // namespace flexroute

@@ -1,0 +1,117 @@
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <functional>
+#include <limits>
+#include <string>
+#include <vector>
+
+#include "flexroute/common/Constants.h"
+#include "flexroute/scenarios/RoutingSettings.h"
+
+using namespace flexroute;
+
+namespace
+{
+    struct BadSetting
+    {
+        const char *key;
+        std::function<void(RoutingSettings &)> spoil;
+    };
+
+    /** validate()'s key of the first broken setting, or "" when it accepts the settings. */
+    std::string rejectedKey(const RoutingSettings &settings)
+    {
+        try
+        {
+            settings.validate();
+            return "";
+        }
+        catch (const RoutingSettingError &error)
+        {
+            return error.key();
+        }
+    }
+}  // namespace
+
+TEST(RoutingSettings, DefaultsAreTheDocumentedOnesAndValid)
+{
+    const RoutingSettings settings;
+    EXPECT_EQ(settings.gridSpacing, 10.0);
+    EXPECT_EQ(settings.directionResolution, 2);
+    EXPECT_EQ(settings.strategy, SearchStrategy::AStarSweep);
+    EXPECT_TRUE(settings.sweep);
+    EXPECT_EQ(settings.weights.length, 1.0);
+    EXPECT_EQ(settings.weights.clearance, 0.0);
+    EXPECT_EQ(settings.weights.segments, 0.0);
+    EXPECT_EQ(settings.timeLimit, 60.0);
+    EXPECT_EQ(rejectedKey(settings), "");
+    // clearance_step 0 means h/4.
+    EXPECT_EQ(settings.quadratureStep(), 2.5);
+    RoutingSettings explicitStep;
+    explicitStep.clearanceStep = 0.7;
+    EXPECT_EQ(explicitStep.quadratureStep(), 0.7);
+}
+
+TEST(RoutingSettings, EachRangeCheckNamesItsKey)
+{
+    const double nan = std::numeric_limits<double>::quiet_NaN();
+    const std::vector<BadSetting> cases = {
+        {"grid_spacing", [](RoutingSettings &s) { s.gridSpacing = 0.0; }},
+        {"grid_spacing", [nan](RoutingSettings &s) { s.gridSpacing = nan; }},
+        {"direction_resolution", [](RoutingSettings &s) { s.directionResolution = 0; }},
+        {"direction_resolution", [](RoutingSettings &s) { s.directionResolution = 17; }},
+        {"weights.length", [](RoutingSettings &s) { s.weights.length = -1.0; }},
+        {"weights.clearance", [](RoutingSettings &s) { s.weights.clearance = kInfinity; }},
+        {"weights.segments", [nan](RoutingSettings &s) { s.weights.segments = nan; }},
+        {"time_limit", [](RoutingSettings &s) { s.timeLimit = 0.0; }},
+        {"exclusion_start", [](RoutingSettings &s) { s.exclusionStart = -0.1; }},
+        {"exclusion_step", [](RoutingSettings &s) { s.exclusionStep = 0.0; }},
+        {"port_reach", [](RoutingSettings &s) { s.portReach = -1.0; }},
+        {"port_angle", [](RoutingSettings &s) { s.portAngle = 3.2; }},
+        {"clearance_step", [](RoutingSettings &s) { s.clearanceStep = -0.5; }},
+        {"memory_limit", [](RoutingSettings &s) { s.memoryLimit = 0; }},
+        {"threads", [](RoutingSettings &s) { s.threads = 0; }},
+    };
+    for (const BadSetting &c : cases)
+    {
+        RoutingSettings settings;
+        c.spoil(settings);
+        EXPECT_EQ(rejectedKey(settings), c.key);
+    }
+    // The limits themselves are accepted.
+    RoutingSettings edge;
+    edge.directionResolution = 16;
+    edge.portAngle = kPi;
+    edge.exclusionStart = 0.0;
+    edge.weights = RoutingWeights{0.0, 0.0, 0.0};
+    EXPECT_EQ(rejectedKey(edge), "");
+}
+
+TEST(RoutingSettings, ErrorSaysKeyValueAndRequirement)
+{
+    RoutingSettings settings;
+    settings.gridSpacing = -2.5;
+    try
+    {
+        settings.validate();
+        FAIL() << "grid_spacing = -2.5 accepted";
+    }
+    catch (const RoutingSettingError &error)
+    {
+        EXPECT_EQ(std::string(error.what()), "routing setting grid_spacing = -2.5 must be finite and > 0");
+        EXPECT_EQ(error.key(), "grid_spacing");
+        EXPECT_EQ(error.problem(), "must be finite and > 0, got -2.5");
+        const InvalidArgument &base = error;  // callers that only know InvalidArgument still catch it
+        EXPECT_NE(std::string(base.what()).find("grid_spacing"), std::string::npos);
+    }
+}
+
+TEST(SearchStrategy, NamesRoundTrip)
+{
+    for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::BiDijkstra, SearchStrategy::AStarEuclid,
+                             SearchStrategy::AStarSweep, SearchStrategy::BiAStar})
+        EXPECT_EQ(parseSearchStrategy(toString(s)), s) << toString(s);
+    EXPECT_EQ(parseSearchStrategy("astar"), std::nullopt);
+    EXPECT_EQ(searchStrategyNames(","), "dijkstra,bidijkstra,astar-euclid,astar-sweep,bi-astar");
+}
