@@ -16,7 +16,6 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "flexroute/planners/GridRouter.h"
-#include "flexroute/planners/RouterSettings.h"
 #include "flexroute/planners/WorldEnvironment.h"
 
 #include "flexroute/common/Errors.h"
@@ -90,7 +89,7 @@ namespace flexroute
 
         ompl::base::PlannerPtr gridRouter(const RoutingProblem &problem, const std::vector<std::string> &options)
         {
-            RouterSettings settings = RouterSettings::fromScenario(problem.scenario);
+            RoutingSettings settings = problem.scenario.routing;
             settings.timeLimit = 3600.0;  // the termination condition of the run decides
             if (options.size() > 1)
                 throw InvalidArgument("flexroute::GridRouter takes one strategy option, got " +
@@ -104,7 +103,7 @@ namespace flexroute
             }
             return std::make_shared<GridRouter>(problem.setup->getSpaceInformation(),
                                                 makeWorldEnvironment(problem.world, problem.scenario.component),
-                                                settings);
+                                                settings, problem.scenario.component.radius);
         }
 
         /** LazyPRM* of OMPL 1.5.2 throws ompl::Exception ("Could not find solution path") out of solve()

@@ -27,10 +27,11 @@ namespace flexroute
         si->setMotionValidator(std::make_shared<RouteMotionValidator>(
             si, makeRouteCollisionTest(world, component.radius, component.clearance, component.minStraightLength)));
 
-        const double step = std::max(component.radius, 0.25 * scenario.routing.gridSpacing);
+        // The router's Eq. 12: its weights, radius and quadrature step, so that a GridRouter path
+        // costs what the router reports.
         problem.objective = std::make_shared<RoutingObjective>(
-            si, scenario.routing.weights, [world](const Eigen::Vector3d &p) { return world->clearanceCost(p); },
-            component.radius, step);
+            si, RoutingCost(scenario.routing.weights, component.radius, scenario.routing.quadratureStep(),
+                            [world](const Eigen::Vector3d &p) { return world->clearanceCost(p); }));
         problem.setup->setOptimizationObjective(problem.objective);
 
         ompl::base::ScopedState<> start(problem.space), goal(problem.space);

@@ -8,7 +8,7 @@
 #include <memory>
 
 #include "flexroute/planners/NominalRouter.h"
-#include "flexroute/planners/RouterSettings.h"
+#include "flexroute/planners/RouteRequest.h"
 #include "flexroute/planners/WorldEnvironment.h"
 #include "flexroute/rod/CenterLine.h"
 #include "flexroute/rod/CosseratRod.h"
@@ -232,10 +232,10 @@ namespace flexroute
         RouterResult route(const Scenario &scenario, const std::shared_ptr<const World> &worldRef,
                            const LoopWeights &weights, int threads, const std::atomic<bool> *cancel)
         {
-            RouterSettings settings = RouterSettings::fromScenario(scenario);
+            RoutingSettings settings = scenario.routing;
             settings.weights = RoutingWeights{weights.length, weights.clearance, weights.segments};
             settings.threads = threads;
-            NominalRouter router(makeWorldEnvironment(worldRef, scenario.component), scenario.start, scenario.goal,
+            NominalRouter router(makeWorldEnvironment(worldRef, scenario.component), RouteRequest::fromScenario(scenario),
                                  settings);
             return router.solve(cancel);
         }

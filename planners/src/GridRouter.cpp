@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <string>
 #include <thread>
 
@@ -40,22 +41,26 @@ namespace flexroute
     }  // namespace
 
     GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingEnvironment environment,
-                           RouterSettings settings)
+                           RoutingSettings settings, double tubeRadius)
       : ompl::base::Planner(si, "GridRouter")
       , environment_(std::move(environment))
       , settings_(std::move(settings))
+      , tubeRadius_(tubeRadius)
       , bestCost_(std::numeric_limits<double>::infinity())
     {
         routeSpace(si);
         settings_.validate();
+        RouteRequest request;
+        request.tubeRadius = tubeRadius_;
+        request.validate();
         specs_.approximateSolutions = false;
         specs_.optimizingPaths = true;
         specs_.multithreaded = false;
         declareParameters();
     }
 
-    GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, RouterSettings settings)
-      : GridRouter(si, RoutingEnvironment{}, std::move(settings))
+    GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingSettings settings, double tubeRadius)
+      : GridRouter(si, RoutingEnvironment{}, std::move(settings), tubeRadius)
     {
         ownEnvironment_ = true;
     }
@@ -71,7 +76,8 @@ namespace flexroute
                              "0.5:0.5:100.");
         declareParam<int>("direction_resolution", this, &GridRouter::setDirectionResolution,
                           &GridRouter::getDirectionResolution, "1:1:3");
-        declareParam<int>("strategy", this, &GridRouter::setStrategy, &GridRouter::getStrategy, "0:1:4");
+        declareParam<std::string>("strategy", this, &GridRouter::setStrategyName, &GridRouter::getStrategyName,
+                                  searchStrategyNames(","));
         declareParam<bool>("sweep", this, &GridRouter::setSweep, &GridRouter::getSweep, "0,1");
         declareParam<bool>("lazy_edge_tests", this, &GridRouter::setLazyEdgeTests, &GridRouter::getLazyEdgeTests,
                            "0,1");
@@ -89,11 +95,12 @@ namespace flexroute
         addPlannerProgressProperty("expansions INTEGER", [this]() { return std::to_string(expansions_.load()); });
     }
 
-    void GridRouter::setStrategy(int s)
+    void GridRouter::setStrategyName(const std::string &name)
     {
-        if (s < 0 || s > 4)
-            throw InvalidArgument("GridRouter strategy " + std::to_string(s) + " is not in 0..4");
-        settings_.strategy = static_cast<SearchStrategy>(s);
+        const std::optional<SearchStrategy> strategy = parseSearchStrategy(name);
+        if (!strategy)
+            throw InvalidArgument("GridRouter strategy '" + name + "' is none of " + searchStrategyNames(", "));
+        settings_.strategy = *strategy;
     }
 
     RoutingEnvironment GridRouter::environmentFromValidityChecker() const
@@ -172,8 +179,12 @@ namespace flexroute
                 std::this_thread::sleep_for(std::chrono::milliseconds(1));
             }
         });
-        NominalRouter router(environment_, RouteStateSpace::steeringPose(start),
-                             RouteStateSpace::steeringPose(goal->getState()), settings_);
+        RouteRequest request;
+        request.start = RouteStateSpace::steeringPose(start);
+        request.goal = RouteStateSpace::steeringPose(goal->getState());
+        request.rules = routeSpace(si_).rules();
+        request.tubeRadius = tubeRadius_;
+        NominalRouter router(environment_, request, settings_);
         try
         {
             result_ = router.solve(&cancel, [this](const RouterProgress &p) { expansions_ = p.heapExtractions; });
@@ -213,14 +224,8 @@ namespace flexroute
             path->append(state);
         };
         addPose(result_.route.startPose());
-        const std::vector<ConstructionSegment> &segments = result_.route.segments();
-        for (std::size_t i = 0; i < segments.size(); ++i)
-        {
-            // Consecutive lines are one straight run: keep only its ends.
-            const bool mergeWithNext = i + 1 < segments.size() && segments[i].isLine() && segments[i + 1].isLine();
-            if (!mergeWithNext)
-                addPose(segments[i].endPose());
-        }
+        for (const ConstructionSegment &segment : result_.route.segments())
+            addPose(segment.endPose());
         pdef_->addSolutionPath(path, false, 0.0, getName());
         return ompl::base::PlannerStatus::EXACT_SOLUTION;
     }

@@ -49,14 +49,13 @@ namespace flexroute
         }
     }  // namespace
 
-    NominalRouter::NominalRouter(RoutingEnvironment environment, const Pose &start, const Pose &goal,
-                                 RouterSettings settings)
-      : environment_(std::move(environment))
-      , start_(Pose::make(start.position, start.direction))
-      , goal_(Pose::make(goal.position, goal.direction))
-      , settings_(std::move(settings))
+    NominalRouter::NominalRouter(RoutingEnvironment environment, RouteRequest request, RoutingSettings settings)
+      : environment_(std::move(environment)), request_(std::move(request)), settings_(std::move(settings))
     {
+        request_.start = Pose::make(request_.start.position, request_.start.direction);
+        request_.goal = Pose::make(request_.goal.position, request_.goal.direction);
         settings_.validate();
+        request_.validate();
         if (!environment_.isSegmentFree)
             throw InvalidArgument("routing environment: isSegmentFree is required");
     }
@@ -84,7 +83,7 @@ namespace flexroute
 
         // 1. Preparation.
         report(progress, "prepare", 0, 0.0, started);
-        roadmap_ = std::make_unique<Roadmap>(environment_, start_, goal_, settings_);
+        roadmap_ = std::make_unique<Roadmap>(environment_, request_, settings_);
         sweep_.reset();
         roadmap_->connectPorts();
         stats.prepareTime = seconds(started, Clock::now());
@@ -107,11 +106,9 @@ namespace flexroute
                                   megabytes(settings_.memoryLimit) + "; increase grid_spacing");
             report(progress, "sweep", 0, 0.0, started);
             const Clock::time_point sweepStart = Clock::now();
-            const double area = 3.14159265358979323846 * settings_.tubeRadius * settings_.tubeRadius;
-            const double step = settings_.clearanceStep > 0.0 ? settings_.clearanceStep : settings_.gridSpacing / 4.0;
-            Sweep sweep(roadmap_->grid(), roadmap_->environment(), settings_.weights, area, step);
-            sweep_ = std::make_unique<SweepResult>(sweep.run(start_.position, goal_.position, deadline, cancel,
-                                                                   settings_.threads));
+            Sweep sweep(roadmap_->grid(), roadmap_->environment(), roadmap_->cost());
+            sweep_ = std::make_unique<SweepResult>(sweep.run(request_.start.position, request_.goal.position, deadline,
+                                                             cancel, settings_.threads));
             stats.sweepTime = seconds(sweepStart, Clock::now());
             stats.sweepEdgesChecked = sweep_->edgesChecked;
             stats.sweepOptimum = sweep_->optimum;

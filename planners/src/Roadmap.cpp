@@ -12,63 +12,58 @@ namespace flexroute
 {
     namespace
     {
-        RouterSettings validated(const RouterSettings &settings)
+        RoutingSettings validated(const RoutingSettings &settings)
         {
             settings.validate();
             return settings;
         }
+
+        /** The roadmap's Eq. 12; φ is the environment's. */
+        RoutingCost routingCost(const RoutingEnvironment &environment, const RouteRequest &request,
+                                const RoutingSettings &settings)
+        {
+            if (settings.weights.clearance > 0.0 && !environment.clearanceCost)
+                throw InvalidArgument("routing environment: clearanceCost is required when the clearance weight " +
+                                      formatNumber(settings.weights.clearance) + " > 0");
+            return RoutingCost(settings.weights, request.tubeRadius, settings.quadratureStep(), environment.clearanceCost);
+        }
+
+        RouteRequest normalised(RouteRequest request)
+        {
+            request.validate();
+            request.start = Pose::make(request.start.position, request.start.direction);
+            request.goal = Pose::make(request.goal.position, request.goal.direction);
+            return request;
+        }
     }  // namespace
 
-    Roadmap::Roadmap(RoutingEnvironment environment, const Pose &start, const Pose &goal, const RouterSettings &settings)
+    Roadmap::Roadmap(RoutingEnvironment environment, const RouteRequest &request, const RoutingSettings &settings)
       : environment_(std::move(environment))
-      , start_(Pose::make(start.position, start.direction))
-      , goal_(Pose::make(goal.position, goal.direction))
+      , request_(normalised(request))
       , settings_(validated(settings))
       , grid_(environment_.bounds, settings_.gridSpacing)
       , directions_(settings_.directionResolution)
-      , stencil_(directions_, settings_.rules, settings_.gridSpacing)
-      , steering_(settings_.rules)
+      , stencil_(directions_, request_.rules, settings_.gridSpacing)
+      , steering_(request_.rules)
       , directionCount_(static_cast<std::uint64_t>(directions_.size()))
-      , area_(kPi * settings_.tubeRadius * settings_.tubeRadius)
-      , clearanceStep_(settings_.clearanceStep > 0.0 ? settings_.clearanceStep : settings_.gridSpacing / 4.0)
+      , cost_(routingCost(environment_, request_, settings_))
     {
         if (!environment_.isSegmentFree)
             throw InvalidArgument("routing environment: isSegmentFree is required");
-        if (settings_.weights.clearance > 0.0 && !environment_.clearanceCost)
-            throw InvalidArgument("routing environment: clearanceCost is required when the clearance weight " +
-                                  formatNumber(settings_.weights.clearance) + " > 0");
         if (!environment_.isPortSegmentFree)
             environment_.isPortSegmentFree = environment_.isSegmentFree;
-        if (!grid_.inBounds(start_.position))
+        if (!grid_.inBounds(request_.start.position))
             throw InvalidArgument("start port is outside the routing bounds");
-        if (!grid_.inBounds(goal_.position))
+        if (!grid_.inBounds(request_.goal.position))
             throw InvalidArgument("goal port is outside the routing bounds");
         lowerBound_.resize(directions_.size());
         for (int d = 0; d < directions_.size(); ++d)
             for (const StencilEdge &edge : stencil_.edges(d))
-                lowerBound_[d].push_back(settings_.weights.length * edge.length + bendWeight(edge.segment));
-        if (settings_.weights.clearance > 0.0)
-            buildQuadrature();
-    }
-
-    void Roadmap::buildQuadrature()
-    {
-        // The same composite Simpson rule as clearanceIntegral, on each stencil edge at the origin.
-        for (int d = 0; d < directions_.size(); ++d)
-            for (const StencilEdge &edge : stencil_.edges(d))
-            {
-                quadrature_.begin.push_back(quadrature_.points.size());
-                const double length = edge.segment.length();
-                const int intervals = simpsonIntervals(length);
-                const double step = length / intervals;
-                for (int i = 0; i <= intervals; ++i)
-                {
-                    const double factor = i == 0 || i == intervals ? 1.0 : (i % 2 == 1 ? 4.0 : 2.0);
-                    quadrature_.points.push_back(edge.segment.evaluate(i == intervals ? length : i * step).position);
-                    quadrature_.weights.push_back(factor * step / 3.0);
-                }
-            }
-        quadrature_.begin.push_back(quadrature_.points.size());
+                lowerBound_[d].push_back(settings_.weights.length * edge.length + cost_.bendWeight(edge.segment));
+        if (cost_.hasClearanceTerm())
+            for (int d = 0; d < directions_.size(); ++d)
+                for (const StencilEdge &edge : stencil_.edges(d))
+                    quadrature_.add(edge.segment, cost_.quadratureStep());
     }
 
     double Roadmap::placedClearanceIntegral(std::uint32_t slot, int k) const
@@ -77,11 +72,7 @@ namespace flexroute
         const std::size_t edge = static_cast<std::size_t>(directionOf(node)) *
                                      static_cast<std::size_t>(stencil_.edgesPerDirection()) +
                                  static_cast<std::size_t>(k);
-        const Eigen::Vector3d origin = grid_.position(grid_.coordinates(pointOf(node)));
-        double sum = 0.0;
-        for (std::size_t i = quadrature_.begin[edge]; i < quadrature_.begin[edge + 1]; ++i)
-            sum += quadrature_.weights[i] * environment_.clearanceCost(origin + quadrature_.points[i]);
-        return sum;
+        return quadrature_.integral(edge, grid_.position(grid_.coordinates(pointOf(node))), cost_.clearanceCost());
     }
 
     std::uint32_t Roadmap::slot(std::uint64_t node)
@@ -110,7 +101,7 @@ namespace flexroute
         {
             block = static_cast<std::uint32_t>(validity_.size() / perBlock);
             validity_.resize(validity_.size() + perBlock, kUnknown);
-            if (settings_.weights.clearance > 0.0)
+            if (cost_.hasClearanceTerm())
                 clearance_.resize(clearance_.size() + perBlock, 0.0);
         }
         return static_cast<std::size_t>(block) * perBlock + static_cast<std::size_t>(k);
@@ -125,7 +116,7 @@ namespace flexroute
             return;
         }
         validity_[at] = kCosted;
-        if (settings_.weights.clearance > 0.0)
+        if (cost_.hasClearanceTerm())
             clearance_[at] = placedClearanceIntegral(slot, k);
     }
 
@@ -142,7 +133,7 @@ namespace flexroute
         }
         ++edgesChecked_;
         const bool free = environment_.isSegmentFree(segment);
-        if (free && state == kUnknown && settings_.weights.clearance > 0.0)
+        if (free && state == kUnknown && cost_.hasClearanceTerm())
             clearance_[at] = placedClearanceIntegral(slot, k);
         validity_[at] = free ? kFree : kBlocked;
     }
@@ -152,8 +143,8 @@ namespace flexroute
         if (validity_[at] == kBlocked)
             return kInfinity;
         double cost = lowerBound_[directionOf(nodeOfSlot(slot))][k];
-        if (settings_.weights.clearance > 0.0)
-            cost += settings_.weights.clearance * area_ * clearance_[at];
+        if (cost_.hasClearanceTerm())
+            cost += cost_.clearanceTerm(clearance_[at]);
         return cost;
     }
 
@@ -179,51 +170,9 @@ namespace flexroute
         return validity_[at] == kFree;
     }
 
-    double Roadmap::clearanceIntegral(const ConstructionSegment &segment) const
-    {
-        const double length = segment.length();
-        if (length <= 0.0)
-            return 0.0;
-        const int intervals = simpsonIntervals(length);
-        const double step = length / intervals;
-        double sum = environment_.clearanceCost(segment.evaluate(0.0).position) +
-                     environment_.clearanceCost(segment.evaluate(length).position);
-        for (int i = 1; i < intervals; ++i)
-            sum += (i % 2 == 1 ? 4.0 : 2.0) * environment_.clearanceCost(segment.evaluate(i * step).position);
-        return sum * step / 3.0;
-    }
-
-    int Roadmap::simpsonIntervals(double length) const
-    {
-        return 2 * std::max(1, static_cast<int>(std::ceil(length / (2.0 * clearanceStep_))));
-    }
-
-    double Roadmap::segmentCost(const ConstructionSegment &segment) const
-    {
-        double cost = settings_.weights.length * segment.length() + bendWeight(segment);
-        if (settings_.weights.clearance > 0.0)
-            cost += settings_.weights.clearance * area_ * clearanceIntegral(segment);
-        return cost;
-    }
-
-    double Roadmap::bendWeight(const ConstructionSegment &segment) const
-    {
-        // A straight step continues a straight run (collinear steps merge into one construction
-        // segment), so only bends count towards N of Eq. 12.
-        return segment.isBend() ? settings_.weights.segments : 0.0;
-    }
-
     bool Roadmap::insideBounds(const ConstructionSegment &segment) const
     {
         return grid_.inBounds(segment.start()) && grid_.inBounds(segment.end()) && grid_.inBounds(segment.corner());
-    }
-
-    double Roadmap::connectionCost(const SteeredPath &path) const
-    {
-        double cost = 0.0;
-        for (int i = 0; i < path.count; ++i)
-            cost += segmentCost(path.segments[i]);
-        return cost;
     }
 
     bool Roadmap::connectionFree(const SteeredPath &path, bool isStart) const
@@ -258,10 +207,10 @@ namespace flexroute
         }
 
         const double h = grid_.spacing();
-        double largestRadius = settings_.rules.bendRadii().back();
+        const ManufacturingRules &rules = request_.rules;
         const double reach = settings_.portReach > 0.0
                                  ? settings_.portReach
-                                 : 4.0 * h + 2.0 * largestRadius + settings_.rules.minStraightLength();
+                                 : 4.0 * h + 2.0 * rules.bendRadii().back() + rules.minStraightLength();
         // Ahead of the start port along its direction; behind the goal port.
         const Eigen::Vector3d ray = isStart ? port.direction : Eigen::Vector3d(-port.direction);
         std::set<std::int64_t> points;
@@ -295,7 +244,7 @@ namespace flexroute
                     continue;
                 // Loops around the port are never useful and cost collision checks.
                 const double distance = (position - port.position).norm();
-                if (path.length > 1.5 * distance + 2.0 * settings_.rules.minStraightLength() + h)
+                if (path.length > 1.5 * distance + 2.0 * rules.minStraightLength() + h)
                     continue;
                 bool inside = true;
                 for (int i = 0; i < path.count && inside; ++i)
@@ -304,7 +253,7 @@ namespace flexroute
                     continue;
                 PortConnection connection;
                 connection.node = nodeId(point, d);
-                connection.cost = connectionCost(path);
+                connection.cost = cost_.pathCost(path);
                 connection.path = path;
                 connections.push_back(connection);
             }
@@ -314,8 +263,8 @@ namespace flexroute
 
     void Roadmap::connectPorts()
     {
-        startConnections_ = connectPort(start_, true);
-        goalConnections_ = connectPort(goal_, false);
+        startConnections_ = connectPort(request_.start, true);
+        goalConnections_ = connectPort(request_.goal, false);
         startIndex_.clear();
         goalIndex_.clear();
         for (std::size_t i = 0; i < startConnections_.size(); ++i)
@@ -327,7 +276,7 @@ namespace flexroute
         startValidity_.assign(startConnections_.size(), 0);
         goalValidity_.assign(goalConnections_.size(), 0);
         direct_.reset();
-        const SteeredPath path = steering_.steer(start_, goal_);
+        const SteeredPath path = steering_.steer(request_.start, request_.goal);
         if (path.connected() && path.kind != SteeredPath::Kind::Identity)
         {
             // The only segment of a one-segment path touches both ports.
@@ -340,7 +289,7 @@ namespace flexroute
                        (atPort ? environment_.isPortSegmentFree(segment) : environment_.isSegmentFree(segment));
             }
             if (free)
-                direct_ = PortConnection{0, connectionCost(path), path};
+                direct_ = PortConnection{0, cost_.pathCost(path), path};
         }
     }
 
@@ -412,7 +361,6 @@ namespace flexroute
     {
         return table_.memoryBytes() + slotNode_.capacity() * sizeof(std::uint64_t) +
                cacheBlock_.capacity() * sizeof(std::uint32_t) + validity_.capacity() + clearance_.capacity() * sizeof(double) +
-               quadrature_.points.capacity() * sizeof(Eigen::Vector3d) + quadrature_.weights.capacity() * sizeof(double) +
-               quadrature_.begin.capacity() * sizeof(std::size_t);
+               quadrature_.memoryBytes();
     }
 }  // namespace flexroute

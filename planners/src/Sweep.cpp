@@ -4,6 +4,7 @@
 #include <exception>
 #include <limits>
 #include <thread>
+#include <utility>
 
 #include "flexroute/planners/IndexedHeap.h"
 #include "flexroute/common/Constants.h"
@@ -35,9 +36,8 @@ namespace flexroute
         }
     }  // namespace
 
-    Sweep::Sweep(const SpatialGrid &grid, const RoutingEnvironment &environment, const RoutingWeights &weights,
-                 double area, double clearanceStep)
-      : grid_(grid), environment_(environment), weights_(weights), area_(area), clearanceStep_(clearanceStep)
+    Sweep::Sweep(const SpatialGrid &grid, const RoutingEnvironment &environment, RoutingCost cost)
+      : grid_(grid), environment_(environment), cost_(std::move(cost))
     {
         if (grid.pointCount() >= static_cast<std::int64_t>(std::numeric_limits<std::uint32_t>::max()))
             throw InvalidArgument("the R3 sweep supports at most 2^32 - 1 grid points, got " +
@@ -73,23 +73,6 @@ namespace flexroute
     {
         // two cost fields, two heaps (entries and positions), two shared bit masks
         return static_cast<std::size_t>(grid.pointCount()) * (2 * sizeof(double) + 2 * (16 + 4) + 3 * 4);
-    }
-
-    double Sweep::edgeCost(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const
-    {
-        const double length = (b - a).norm();
-        double cost = weights_.length * length;
-        if (weights_.clearance > 0.0 && length > 0.0)
-        {
-            const int intervals = 2 * std::max(1, static_cast<int>(std::ceil(length / (2.0 * clearanceStep_))));
-            const double step = length / intervals;
-            const Eigen::Vector3d direction = (b - a) / length;
-            double sum = environment_.clearanceCost(a) + environment_.clearanceCost(b);
-            for (int i = 1; i < intervals; ++i)
-                sum += (i % 2 == 1 ? 4.0 : 2.0) * environment_.clearanceCost(a + (i * step) * direction);
-            cost += weights_.clearance * area_ * sum * step / 3.0;
-        }
-        return cost;
     }
 
     double Sweep::pointDistance(std::int64_t point, const Eigen::Vector3i &c) const
@@ -183,7 +166,7 @@ namespace flexroute
                 ++checked;
                 if (!environment_.isSegmentFree(ConstructionSegment::line(source, (p - source) / length, length)))
                     continue;
-                const double c0 = edgeCost(source, p);
+                const double c0 = cost_.lineCost(source, p);
                 if (c0 < cost[i])
                 {
                     cost[i] = c0;
@@ -206,11 +189,11 @@ namespace flexroute
                     continue;
                 const std::int64_t v = grid_.index(cn);
                 const double step = grid_.spacing() * neighbours_[n].cast<double>().norm();
-                if (cost[u] + weights_.length * step >= cost[v])
+                if (cost[u] + cost_.weights().length * step >= cost[v])
                     continue;  // cannot improve, whatever the clearance term
                 // The cost (a few field lookups) before the validity (possibly a tube test): an edge
                 // that would not improve v is never tested. Same relaxations, same fields.
-                const double candidate = cost[u] + edgeCost(grid_.position(c), grid_.position(cn));
+                const double candidate = cost[u] + cost_.lineCost(grid_.position(c), grid_.position(cn));
                 if (candidate < cost[v] && gridEdgeFree(u, c, n, checked))
                 {
                     cost[v] = candidate;

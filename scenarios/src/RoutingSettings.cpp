@@ -63,14 +63,19 @@ namespace flexroute
     {
     }
 
+    void RoutingWeights::validate() const
+    {
+        requireNonNegativeSetting(length, "weights.length");
+        requireNonNegativeSetting(clearance, "weights.clearance");
+        requireNonNegativeSetting(segments, "weights.segments");
+    }
+
     void RoutingSettings::validate() const
     {
         requirePositiveSetting(gridSpacing, "grid_spacing");
         if (directionResolution < 1 || directionResolution > 16)
             throw RoutingSettingError("direction_resolution", std::to_string(directionResolution), "must be in [1, 16]");
-        requireNonNegativeSetting(weights.length, "weights.length");
-        requireNonNegativeSetting(weights.clearance, "weights.clearance");
-        requireNonNegativeSetting(weights.segments, "weights.segments");
+        weights.validate();
         requirePositiveSetting(timeLimit, "time_limit");
         requireNonNegativeSetting(exclusionStart, "exclusion_start");
         requirePositiveSetting(exclusionStep, "exclusion_step");

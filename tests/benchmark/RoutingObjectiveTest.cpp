@@ -11,12 +11,15 @@
 #include <ompl/util/RandomNumbers.h>
 
 #include "flexroute/benchmark/PlannerRegistry.h"
+#include "flexroute/planners/GridRouter.h"
 #include "flexroute/planners/RoutingObjective.h"
 #include "flexroute/benchmark/RoutingProblem.h"
 #include "flexroute/common/Errors.h"
 
 namespace
 {
+    using flexroute::ClearanceCost;
+    using flexroute::RoutingCost;
     using flexroute::RoutingObjective;
     using flexroute::RoutingWeights;
 
@@ -54,7 +57,7 @@ namespace
 TEST(RoutingObjective, StraightMotionCostsItsLengthOnly)
 {
     Fixture f;
-    RoutingObjective objective(f.si, weights(1.0, 0.0, 2.5), {}, 1.0, 1.0);
+    RoutingObjective objective(f.si, RoutingCost(weights(1.0, 0.0, 2.5), 1.0, 1.0, {}));
     const auto a = f.pose({0, 0, 0}, {1, 0, 0});
     const auto b = f.pose({100, 0, 0}, {1, 0, 0});
     // One straight construction segment of 100 mm: a straight run has no bend, so no w_N.
@@ -71,11 +74,11 @@ TEST(RoutingObjective, SegmentWeightIsChargedPerBend)
     // A quarter turn with its corner at (100, 0, 0): one bend of r = 20 (the only allowed radius), legs
     // 100 − 20 and 60 − 20, arc 20·π/2.
     const auto quarter = f.pose({100, 60, 0}, {0, 1, 0});
-    RoutingObjective withLength(f.si, weights(1.0, 0.0, 2.5), {}, 1.0, 1.0);
+    RoutingObjective withLength(f.si, RoutingCost(weights(1.0, 0.0, 2.5), 1.0, 1.0, {}));
     EXPECT_NEAR(withLength.motionCost(a.get(), quarter.get()).value(), 80.0 + 40.0 + 10.0 * M_PI + 2.5, 1e-9);
     // With w_L = w_φ = 0 the cost is w_N times the bends alone: a parallel offset is the S-bend (bend,
     // line, bend: three construction segments, two bends).
-    RoutingObjective bendsOnly(f.si, weights(0.0, 0.0, 2.5), {}, 1.0, 1.0);
+    RoutingObjective bendsOnly(f.si, RoutingCost(weights(0.0, 0.0, 2.5), 1.0, 1.0, {}));
     EXPECT_NEAR(bendsOnly.motionCost(a.get(), quarter.get()).value(), 2.5, 1e-12);
     const auto offset = f.pose({150, 40, 0}, {1, 0, 0});
     ASSERT_EQ(f.space->steer(a.get(), offset.get()).count, 3);
@@ -116,12 +119,64 @@ TEST(RoutingObjective, GridRouterPathCostsWhatTheRouterReports)
     EXPECT_NEAR(path.cost(problem.objective).value(), reported, tolerance);
 }
 
+TEST(RoutingObjective, GridRouterPathCostsTheRoutersCostToRoundOff)
+{
+    // Eq. 12 is written once (RoutingCost): with the clearance term (φ of the World's distance
+    // field) and the bend term on scenes with obstacles, the OMPL cost of the GridRouter's path —
+    // its states are the joints of the route's construction segments, each motion steered and
+    // costed by the objective — equals the router's cost to round-off, and so does routeCost.
+    struct Case
+    {
+        const char *scenario;
+        RoutingWeights weights;
+    };
+    const Case cases[] = {{"wall-hole", weights(1.0, 0.5, 0.0)},
+                          {"wall-hole", weights(1.0, 0.0, 50.0)},
+                          {"wall-hole", weights(0.2, 2.0, 20.0)},
+                          {"three-tori", weights(1.0, 0.5, 20.0)}};
+    const auto registry = flexroute::PlannerRegistry::withDefaults();
+    for (const Case &c : cases)
+    {
+        const std::string label = std::string(c.scenario) + " w = {" + std::to_string(c.weights.length) + ", " +
+                                  std::to_string(c.weights.clearance) + ", " + std::to_string(c.weights.segments) + "}";
+        flexroute::RoutingProblem problem =
+            flexroute::loadRoutingProblem(std::string(FLEXROUTE_SOURCE_DIR) + "/scenarios/" + c.scenario + ".yaml");
+        problem.scenario.routing.weights = c.weights;
+        problem = flexroute::makeRoutingProblem(problem.scenario, problem.world);
+        const auto planner = registry.allocate("flexroute::GridRouter", problem);
+        problem.setup->setPlanner(planner);
+        ASSERT_EQ(problem.setup->solve(120.0), ompl::base::PlannerStatus::EXACT_SOLUTION) << label;
+        const auto *router = dynamic_cast<const flexroute::GridRouter *>(planner.get());
+        ASSERT_NE(router, nullptr);
+        const flexroute::Route &route = router->lastResult().route;
+        const double cost = router->lastResult().cost;
+        const ompl::geometric::PathGeometric &path = problem.setup->getSolutionPath();
+        ASSERT_EQ(path.getStateCount(), route.segmentCount() + 1) << label;
+        EXPECT_NEAR(path.cost(problem.objective).value(), cost, 1e-9 * cost) << label;
+        EXPECT_NEAR(problem.objective->routeCost(route), cost, 1e-9 * cost) << label;
+        // Both terms are really there: the cost exceeds w_L·L + w_N·bends by the clearance term.
+        const double withoutClearance = c.weights.length * route.length() + c.weights.segments * route.bendCount();
+        if (c.weights.clearance > 0.0)
+        {
+            EXPECT_GT(cost, withoutClearance * 1.01) << label;
+        }
+        else
+        {
+            EXPECT_NEAR(cost, withoutClearance, 1e-9 * cost) << label;
+        }
+        if (c.weights.segments > 0.0)
+        {
+            EXPECT_GE(route.bendCount(), 2) << label;
+        }
+    }
+}
+
 TEST(RoutingObjective, ClearanceTermIntegratesTheFieldTimesCrossSection)
 {
     Fixture f;
-    // φ linear in x: ∫_0^100 x/100 dx = 50 (the trapezoidal rule is exact for linear integrands).
-    RoutingObjective objective(f.si, weights(0.0, 2.0, 0.0), [](const Eigen::Vector3d &p) { return p.x() / 100.0; },
-                               3.0, 7.0);
+    // φ linear in x: ∫_0^100 x/100 dx = 50 (Simpson's rule is exact for cubic integrands).
+    RoutingObjective objective(
+        f.si, RoutingCost(weights(0.0, 2.0, 0.0), 3.0, 7.0, [](const Eigen::Vector3d &p) { return p.x() / 100.0; }));
     const auto a = f.pose({0, 0, 0}, {1, 0, 0});
     const auto b = f.pose({100, 0, 0}, {1, 0, 0});
     EXPECT_NEAR(objective.motionCost(a.get(), b.get()).value(), 2.0 * M_PI * 9.0 * 50.0, 1e-9);
@@ -130,7 +185,7 @@ TEST(RoutingObjective, ClearanceTermIntegratesTheFieldTimesCrossSection)
 TEST(RoutingObjective, HeuristicIsAdmissibleOnRandomPairs)
 {
     Fixture f;
-    RoutingObjective objective(f.si, weights(1.0, 0.0, 1.0), {}, 1.0, 1.0);
+    RoutingObjective objective(f.si, RoutingCost(weights(1.0, 0.0, 1.0), 1.0, 1.0, {}));
     ompl::RNG rng(7);
     int connected = 0;
     for (int i = 0; i < 200; ++i)
@@ -156,8 +211,7 @@ TEST(RoutingObjective, InformedSamplerWorksWhereThePathLengthObjectiveThrows)
     Fixture f;
     auto pdef = std::make_shared<ompl::base::ProblemDefinition>(f.si);
     pdef->setStartAndGoalStates(f.pose({0, 0, 0}, {1, 0, 0}), f.pose({100, 0, 0}, {1, 0, 0}));
-    auto ours = std::make_shared<RoutingObjective>(f.si, weights(1.0, 0.0, 0.0), RoutingObjective::ClearanceField{},
-                                                   1.0, 1.0);
+    auto ours = std::make_shared<RoutingObjective>(f.si, RoutingCost(weights(1.0, 0.0, 0.0), 1.0, 1.0, ClearanceCost{}));
     pdef->setOptimizationObjective(ours);
     // OMPL's default (PathLengthOptimizationObjective) has no informed sampler for this space.
     ompl::base::PathLengthOptimizationObjective pathLength(f.si);
@@ -176,10 +230,10 @@ TEST(RoutingObjective, InformedSamplerWorksWhereThePathLengthObjectiveThrows)
 TEST(RoutingObjective, RejectsBadArguments)
 {
     Fixture f;
-    EXPECT_THROW(RoutingObjective(f.si, weights(-1.0, 0.0, 0.0), {}, 1.0, 1.0), flexroute::InvalidArgument);
-    EXPECT_THROW(RoutingObjective(f.si, weights(1.0, 1.0, 0.0), {}, 1.0, 1.0), flexroute::InvalidArgument);
-    EXPECT_THROW(RoutingObjective(f.si, weights(1.0, 0.0, 0.0), {}, 0.0, 1.0), flexroute::InvalidArgument);
-    EXPECT_THROW(RoutingObjective(f.si, weights(1.0, 0.0, 0.0), {}, 1.0, std::nan("")), flexroute::InvalidArgument);
+    EXPECT_THROW(RoutingObjective(f.si, RoutingCost(weights(-1.0, 0.0, 0.0), 1.0, 1.0, {})), flexroute::InvalidArgument);
+    EXPECT_THROW(RoutingObjective(f.si, RoutingCost(weights(1.0, 1.0, 0.0), 1.0, 1.0, {})), flexroute::InvalidArgument);
+    EXPECT_THROW(RoutingObjective(f.si, RoutingCost(weights(1.0, 0.0, 0.0), 0.0, 1.0, {})), flexroute::InvalidArgument);
+    EXPECT_THROW(RoutingObjective(f.si, RoutingCost(weights(1.0, 0.0, 0.0), 1.0, std::nan(""), {})), flexroute::InvalidArgument);
 }
 
 TEST(PlannerRegistry, AllocatesByNameAndSetsParameters)
@@ -199,7 +253,7 @@ TEST(PlannerRegistry, AllocatesByNameAndSetsParameters)
     const auto connect = registry.allocate("RRTConnect", problem);
     EXPECT_DOUBLE_EQ(std::stod(connect->params().getParams().at("range")->getValue()), 180.0);
     const auto dijkstra = registry.allocate("flexroute::GridRouter[dijkstra]", problem);
-    EXPECT_EQ(std::stoi(dijkstra->params().getParams().at("strategy")->getValue()), 0);
+    EXPECT_EQ(dijkstra->params().getParams().at("strategy")->getValue(), "dijkstra");
     EXPECT_THROW(registry.allocate("NoSuchPlanner", problem), flexroute::InvalidArgument);
     EXPECT_THROW(registry.allocate("RRT[no_such_param=1]", problem), flexroute::InvalidArgument);
     EXPECT_THROW(registry.allocate("RRT[range=1", problem), flexroute::InvalidArgument);

@@ -19,15 +19,17 @@ namespace og = ompl::geometric;
 
 namespace
 {
-    RouterSettings wallSettings()
+    RoutingSettings wallSettings()
     {
-        RouterSettings s;
+        RoutingSettings s;
         s.gridSpacing = 10.0;
         s.directionResolution = 1;
-        s.tubeRadius = 3.0;
-        s.rules = ManufacturingRules(20.0, 4.0);
         return s;
     }
+
+    /** The component of the synthetic scenes. */
+    constexpr double kTubeRadius = 3.0;
+    ManufacturingRules wallRules() { return ManufacturingRules(20.0, 4.0); }
 
     std::shared_ptr<RouteStateSpace> spaceFor(const Bounds &bounds, const ManufacturingRules &rules)
     {
@@ -69,12 +71,12 @@ namespace
 TEST(GridRouter, SolvesInSimpleSetupThroughRepeatedSolveAndClear)
 {
     const test::Scene scene = test::wallScene();
-    const RouterSettings settings = wallSettings();
-    auto space = spaceFor(scene.bounds, settings.rules);
+    const RoutingSettings settings = wallSettings();
+    auto space = spaceFor(scene.bounds, wallRules());
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker([](const ob::State *) { return true; });
     setPorts(ss, Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({150, 40, 40}, {1, 0, 0}));
-    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings);
+    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings, kTubeRadius);
     ss.setPlanner(planner);
     double firstLength = 0.0;
     for (int cycle = 0; cycle < 3; ++cycle)
@@ -110,36 +112,41 @@ TEST(GridRouter, SolvesInSimpleSetupThroughRepeatedSolveAndClear)
 TEST(GridRouter, ParametersAreDeclared)
 {
     const test::Scene scene = test::freeScene();
-    const RouterSettings settings = wallSettings();
-    auto space = spaceFor(scene.bounds, settings.rules);
+    const RoutingSettings settings = wallSettings();
+    auto space = spaceFor(scene.bounds, wallRules());
     auto si = std::make_shared<ob::SpaceInformation>(space);
-    GridRouter planner(si, scene.environment(), settings);
+    GridRouter planner(si, scene.environment(), settings, kTubeRadius);
     for (const char *name : {"grid_spacing", "direction_resolution", "strategy", "sweep", "weight_length",
                              "weight_clearance", "weight_segments", "exclusion_start", "exclusion_step",
                              "lazy_edge_tests"})
         EXPECT_TRUE(planner.params().hasParam(name)) << name;
     EXPECT_TRUE(planner.params().setParam("grid_spacing", "20"));
     EXPECT_EQ(planner.getGridSpacing(), 20.0);
-    EXPECT_TRUE(planner.params().setParam("strategy", "1"));
+    EXPECT_TRUE(planner.params().setParam("strategy", "bidijkstra"));
     EXPECT_EQ(planner.settings().strategy, SearchStrategy::BiDijkstra);
+    EXPECT_EQ(planner.params().getParams().at("strategy")->getValue(), "bidijkstra");
+    EXPECT_EQ(planner.params().getParams().at("strategy")->getRangeSuggestion(),
+              "dijkstra,bidijkstra,astar-euclid,astar-sweep,bi-astar");
     EXPECT_TRUE(planner.params().setParam("lazy_edge_tests", "0"));
     EXPECT_FALSE(planner.settings().lazyEdgeTests);
-    EXPECT_THROW(planner.setStrategy(7), InvalidArgument);
+    EXPECT_THROW(planner.setStrategyName("warp"), InvalidArgument);
+    EXPECT_FALSE(planner.params().setParam("strategy", "1"));  // names, not numbers
+    EXPECT_EQ(planner.settings().strategy, SearchStrategy::BiDijkstra);
 
     auto plain = std::make_shared<ob::SpaceInformation>(std::make_shared<PoseStateSpace>());
-    EXPECT_THROW(GridRouter(plain, scene.environment(), settings), InvalidArgument);
+    EXPECT_THROW(GridRouter(plain, scene.environment(), settings, kTubeRadius), InvalidArgument);
 }
 
 TEST(GridRouter, FallsBackOnTheStateValidityChecker)
 {
     const test::Scene scene = test::wallScene();
-    const RouterSettings settings = wallSettings();
-    auto space = spaceFor(scene.bounds, settings.rules);
+    const RoutingSettings settings = wallSettings();
+    auto space = spaceFor(scene.bounds, wallRules());
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker(
         [&scene](const ob::State *s) { return scene.distance(PoseStateSpace::getPose(s).position) >= 3.0; });
     setPorts(ss, Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({150, 40, 40}, {1, 0, 0}));
-    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), settings);
+    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), settings, kTubeRadius);
     ss.setPlanner(planner);
     ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     const Route &route = planner->lastResult().route;
@@ -151,12 +158,12 @@ TEST(GridRouter, FallsBackOnTheStateValidityChecker)
 TEST(GridRouter, SealedGoalIsReportedUnsolved)
 {
     const test::Scene scene = test::sealedScene();
-    const RouterSettings settings = wallSettings();
-    auto space = spaceFor(scene.bounds, settings.rules);
+    const RoutingSettings settings = wallSettings();
+    auto space = spaceFor(scene.bounds, wallRules());
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker([](const ob::State *) { return true; });
     setPorts(ss, Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({95, 40, 40}, {1, 0, 0}));
-    ss.setPlanner(std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings));
+    ss.setPlanner(std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings, kTubeRadius));
     const ob::PlannerStatus status = ss.solve(10.0);
     EXPECT_FALSE(ss.haveExactSolutionPath());
     EXPECT_EQ(status, ob::PlannerStatus::ABORT);
@@ -173,7 +180,7 @@ TEST(GridRouter, ThreeToriInSimpleSetup)
     setPorts(ss, scenario.start, scenario.goal);
     auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(),
                                                 makeWorldEnvironment(world, scenario.component),
-                                                RouterSettings::fromScenario(scenario));
+                                                scenario.routing, scenario.component.radius);
     ss.setPlanner(planner);
     for (int cycle = 0; cycle < 2; ++cycle)
     {

@@ -35,18 +35,30 @@ namespace
         return {Pose::make({11.3, 42.7, 38.1}, {1, 0.1, -0.05}), Pose::make({148.2, 37.9, 41.4}, {1, -0.08, 0.1})};
     }
 
-    RouterSettings smallSettings(SearchStrategy strategy, bool sweep)
+    RoutingSettings smallSettings(SearchStrategy strategy, bool sweep)
     {
-        RouterSettings s;
+        RoutingSettings s;
         s.gridSpacing = 10.0;
         s.directionResolution = 1;
         s.strategy = strategy;
         s.sweep = sweep;
         s.weights = RoutingWeights{1.0, 0.0, 0.5};
         s.timeLimit = 60.0;
-        s.tubeRadius = 3.0;
-        s.rules = ManufacturingRules(20.0, 4.0);
         return s;
+    }
+
+    /** The component of the synthetic scenes. */
+    constexpr double kTubeRadius = 3.0;
+    ManufacturingRules smallRules() { return ManufacturingRules(20.0, 4.0); }
+
+    RouteRequest requestFor(const Ports &ports)
+    {
+        RouteRequest request;
+        request.start = ports.start;
+        request.goal = ports.goal;
+        request.rules = smallRules();
+        request.tubeRadius = kTubeRadius;
+        return request;
     }
 
     /** What a brute-force search found: the optimum and the bends and edges (construction segments,
@@ -63,12 +75,12 @@ namespace
 
     /** Eq. 12 as docs/router.md reads it: w_L·length + w_φ·π·r²·∫φ ds, plus w_N when the segment is a
         bend (a straight step only continues a straight run). */
-    double eq12(const RouterSettings &settings, const Roadmap &roadmap, const ConstructionSegment &segment)
+    double eq12(const RoutingSettings &settings, const Roadmap &roadmap, const ConstructionSegment &segment)
     {
         double cost = settings.weights.length * segment.length() + (segment.isBend() ? settings.weights.segments : 0.0);
         if (settings.weights.clearance > 0.0)
-            cost += settings.weights.clearance * 3.14159265358979323846 * settings.tubeRadius * settings.tubeRadius *
-                    roadmap.clearanceIntegral(segment);
+            cost += settings.weights.clearance * 3.14159265358979323846 * kTubeRadius * kTubeRadius *
+                    roadmap.cost().clearanceIntegral(segment);
         return cost;
     }
 
@@ -76,10 +88,10 @@ namespace
         deletion), edges computed directly from the stencil and the scene, each edge and port
         connection costing the sum of \e segmentCost over its construction segments; only the
         candidate port connections are taken from a Roadmap built with the same settings. */
-    BruteForce bruteForce(const Scene &scene, const Ports &ports, const RouterSettings &settings,
+    BruteForce bruteForce(const Scene &scene, const Ports &ports, const RoutingSettings &settings,
                           const SegmentCost &segmentCost)
     {
-        Roadmap roadmap(scene.environment(), ports.start, ports.goal, settings);
+        Roadmap roadmap(scene.environment(), requestFor(ports), settings);
         roadmap.connectPorts();
         const SpatialGrid &grid = roadmap.grid();
         const Stencil &stencil = roadmap.stencil();
@@ -154,7 +166,7 @@ namespace
     }
 
     /** The optimum of Eq. 12 on the explicit roadmap. */
-    double bruteForceCost(const Scene &scene, const Ports &ports, const RouterSettings &settings)
+    double bruteForceCost(const Scene &scene, const Ports &ports, const RoutingSettings &settings)
     {
         return bruteForce(scene, ports, settings,
                           [&settings](const Roadmap &roadmap, const ConstructionSegment &segment) {
@@ -165,7 +177,7 @@ namespace
 
     /** Checks a solved route against the ports, the rules, the scene and its reported cost. */
     void expectValidRoute(const RouterResult &result, const Scene &scene, const Ports &ports,
-                          const RouterSettings &settings)
+                          const RoutingSettings &settings)
     {
         ASSERT_EQ(result.status, RouterStatus::Solved) << result.message;
         const Route &route = result.route;
@@ -177,7 +189,7 @@ namespace
         const auto joint = route.maxJointError();
         EXPECT_LT(joint.first, 1e-9);
         EXPECT_LT(joint.second, 1e-9);
-        for (const RuleViolation &v : route.checkManufacturing(settings.rules))
+        for (const RuleViolation &v : route.checkManufacturing(smallRules()))
             ADD_FAILURE() << v.message();
         double cost = 0.0;
         for (const ConstructionSegment &segment : route.segments())
@@ -200,7 +212,7 @@ namespace
         SearchStrategy strategy;
         bool sweep;
         bool offGrid;
-        bool lazy{true};  // RouterSettings::lazyEdgeTests (only unidirectional strategies differ)
+        bool lazy{true};  // RoutingSettings::lazyEdgeTests (only unidirectional strategies differ)
     };
 
     Scene sceneNamed(const std::string &name)
@@ -223,7 +235,7 @@ TEST_P(StrategyVsBruteForce, CostMatchesExhaustiveDijkstra)
     const Case c = GetParam();
     const Scene scene = sceneNamed(c.scene);
     const Ports ports = c.offGrid ? offGridPorts() : onGridPorts();
-    RouterSettings settings = smallSettings(c.strategy, c.sweep);
+    RoutingSettings settings = smallSettings(c.strategy, c.sweep);
     settings.lazyEdgeTests = c.lazy;
     static std::map<std::string, double> optimumCache;
     const std::string key = std::string(c.scene) + (c.offGrid ? "-off" : "-on");
@@ -232,7 +244,7 @@ TEST_P(StrategyVsBruteForce, CostMatchesExhaustiveDijkstra)
     const double optimum = optimumCache[key];
     ASSERT_TRUE(std::isfinite(optimum));
 
-    NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
+    NominalRouter router(scene.environment(), requestFor(ports), settings);
     const RouterResult result = router.solve();
     expectValidRoute(result, scene, ports, settings);
     EXPECT_GE(result.cost, optimum - 1e-9 * optimum);
@@ -290,8 +302,8 @@ TEST(NominalRouter, WallForcesTheRouteThroughTheHole)
 {
     const Scene scene = test::wallScene();
     const Ports ports = onGridPorts();
-    const RouterSettings settings = smallSettings(SearchStrategy::AStarSweep, true);
-    NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
+    const RoutingSettings settings = smallSettings(SearchStrategy::AStarSweep, true);
+    NominalRouter router(scene.environment(), requestFor(ports), settings);
     const RouterResult result = router.solve();
     expectValidRoute(result, scene, ports, settings);
     // Where the route crosses x = 60 it is inside the hole (y in [48, 72], z in [18, 42]) by the tube radius.
@@ -313,8 +325,8 @@ TEST(NominalRouter, FreeSpaceStraightRouteIsTheSegment)
 {
     const Scene scene = test::freeScene();
     const Ports ports = onGridPorts();
-    const RouterSettings settings = smallSettings(SearchStrategy::AStarEuclid, false);
-    NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
+    const RoutingSettings settings = smallSettings(SearchStrategy::AStarEuclid, false);
+    NominalRouter router(scene.environment(), requestFor(ports), settings);
     const RouterResult result = router.solve();
     expectValidRoute(result, scene, ports, settings);
     EXPECT_NEAR(result.route.length(), 140.0, 1e-9);
@@ -329,7 +341,7 @@ TEST(NominalRouter, LargeSegmentWeightGivesTheFewestBendsNotTheFewestEdges)
     // or a U-turn), so the fewest bends around the block are 3 (out, across, back).
     const Scene scene = test::blockScene();
     const Ports ports = onGridPorts();
-    RouterSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
+    RoutingSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
     settings.weights = RoutingWeights{1.0, 0.0, 1000.0};
 
     // Fewest edges first, then fewest bends among those (bend weight 1e-3 < one edge): the roadmap's
@@ -355,7 +367,7 @@ TEST(NominalRouter, LargeSegmentWeightGivesTheFewestBendsNotTheFewestEdges)
     {
         settings.strategy = strategy;
         settings.sweep = sweep;
-        NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
+        NominalRouter router(scene.environment(), requestFor(ports), settings);
         const RouterResult result = router.solve();
         expectValidRoute(result, scene, ports, settings);
         EXPECT_EQ(result.route.bendCount(), 3) << toString(strategy);
@@ -374,9 +386,9 @@ TEST(NominalRouter, SegmentPriorityHasNoMoreBendsThanLengthPriorityOnThreeTori)
     const Scenario scenario = readScenario(std::string(FLEXROUTE_SOURCE_DIR) + "/scenarios/three-tori.yaml");
     const std::shared_ptr<const World> world = World::build(scenario);
     const auto route = [&](double segmentWeight) {
-        RouterSettings settings = RouterSettings::fromScenario(scenario);
+        RoutingSettings settings = scenario.routing;
         settings.weights = RoutingWeights{1.0, 0.0, segmentWeight};
-        NominalRouter router(makeWorldEnvironment(world, scenario.component), scenario.start, scenario.goal, settings);
+        NominalRouter router(makeWorldEnvironment(world, scenario.component), RouteRequest::fromScenario(scenario), settings);
         return router.solve();
     };
     const RouterResult length = route(0.0);
@@ -397,7 +409,7 @@ TEST(NominalRouter, SealedGoalGivesNoRouteAfterFewExpansions)
     const Ports ports{Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({95, 40, 40}, {1, 0, 0})};
     for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::AStarSweep, SearchStrategy::BiAStar})
     {
-        NominalRouter router(scene.environment(), ports.start, ports.goal, smallSettings(s, true));
+        NominalRouter router(scene.environment(), requestFor(ports), smallSettings(s, true));
         const RouterResult result = router.solve();
         EXPECT_EQ(result.status, RouterStatus::NoRoute) << toString(s);
         EXPECT_NE(result.message.find("no route at this resolution"), std::string::npos) << result.message;
@@ -411,7 +423,7 @@ TEST(NominalRouter, SealedGoalWithoutSweepIsStillDefinite)
 {
     const Scene scene = test::sealedScene();
     const Ports ports{Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({95, 40, 40}, {1, 0, 0})};
-    NominalRouter router(scene.environment(), ports.start, ports.goal,
+    NominalRouter router(scene.environment(), requestFor(ports),
                          smallSettings(SearchStrategy::BiDijkstra, false));
     const RouterResult result = router.solve();
     EXPECT_EQ(result.status, RouterStatus::NoRoute);
@@ -425,11 +437,11 @@ TEST(NominalRouter, ClearanceWeightedCostMatchesExhaustiveDijkstra)
     for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::AStarEuclid})
         for (bool lazy : {true, false})
         {
-            RouterSettings settings = smallSettings(s, false);
+            RoutingSettings settings = smallSettings(s, false);
             settings.weights = RoutingWeights{1.0, 0.02, 0.0};
             settings.lazyEdgeTests = lazy;
             const double optimum = bruteForceCost(scene, ports, settings);
-            NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
+            NominalRouter router(scene.environment(), requestFor(ports), settings);
             const RouterResult result = router.solve();
             expectValidRoute(result, scene, ports, settings);
             EXPECT_NEAR(result.cost, optimum, 1e-9 * optimum);
@@ -448,11 +460,11 @@ TEST(NominalRouter, LazyEdgeTestsCloseTheSameNodesWithFewerTubeTests)
     for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::AStarEuclid, SearchStrategy::AStarSweep})
         for (bool sweep : {false, true})
         {
-            RouterSettings settings = smallSettings(s, sweep);
+            RoutingSettings settings = smallSettings(s, sweep);
             settings.lazyEdgeTests = false;
-            const RouterResult eager = NominalRouter(scene.environment(), ports.start, ports.goal, settings).solve();
+            const RouterResult eager = NominalRouter(scene.environment(), requestFor(ports), settings).solve();
             settings.lazyEdgeTests = true;
-            const RouterResult lazy = NominalRouter(scene.environment(), ports.start, ports.goal, settings).solve();
+            const RouterResult lazy = NominalRouter(scene.environment(), requestFor(ports), settings).solve();
             const std::string label = std::string(toString(s)) + (sweep ? " +sweep" : "");
             ASSERT_TRUE(eager.solved() && lazy.solved()) << label;
             EXPECT_EQ(lazy.cost, eager.cost) << label;
@@ -475,28 +487,28 @@ TEST(Roadmap, ClearanceIntegralIsExactForQuadraticFields)
     const Scene scene = test::freeScene();
     RoutingEnvironment env = scene.environment();
     env.clearanceCost = [](const Eigen::Vector3d &p) { return 0.25 + 0.01 * p.x() + 1e-4 * p.x() * p.x(); };
-    RouterSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
+    RoutingSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
     settings.weights = RoutingWeights{2.0, 3.0, 5.0};
-    const Roadmap roadmap(env, onGridPorts().start, onGridPorts().goal, settings);
+    const Roadmap roadmap(env, requestFor(onGridPorts()), settings);
     const ConstructionSegment line = ConstructionSegment::line({10, 5, 5}, {1, 0, 0}, 50.0);
     // ∫_10^60 (0.25 + 0.01x + 1e-4 x²) dx
     const auto antiderivative = [](double x) { return 0.25 * x + 0.005 * x * x + 1e-4 * x * x * x / 3.0; };
     const double expected = antiderivative(60.0) - antiderivative(10.0);
-    EXPECT_NEAR(roadmap.clearanceIntegral(line), expected, 1e-9);
+    EXPECT_NEAR(roadmap.cost().clearanceIntegral(line), expected, 1e-9);
     const double area = 3.14159265358979323846 * 9.0;
     // A straight line continues a straight run: no w_N. A bend pays w_N once.
-    EXPECT_NEAR(roadmap.segmentCost(line), 2.0 * 50.0 + 3.0 * area * expected, 1e-9);
+    EXPECT_NEAR(roadmap.cost().segmentCost(line), 2.0 * 50.0 + 3.0 * area * expected, 1e-9);
     const ConstructionSegment bend = ConstructionSegment::bend({10, 5, 5}, {1, 0, 0}, {0, 1, 0}, 20.0, 3.0, 4.0);
     const double arc = 3.0 + 10.0 * 3.14159265358979323846 + 4.0;  // legs + r·π/2
-    EXPECT_NEAR(roadmap.segmentCost(bend), 2.0 * arc + 3.0 * area * roadmap.clearanceIntegral(bend) + 5.0, 1e-9);
+    EXPECT_NEAR(roadmap.cost().segmentCost(bend), 2.0 * arc + 3.0 * area * roadmap.cost().clearanceIntegral(bend) + 5.0, 1e-9);
 }
 
 TEST(Roadmap, StencilLowerBoundChargesTheSegmentWeightOnBendsOnly)
 {
     const Scene scene = test::freeScene();
-    RouterSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
+    RoutingSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
     settings.weights = RoutingWeights{2.0, 0.0, 7.0};
-    const Roadmap roadmap(scene.environment(), onGridPorts().start, onGridPorts().goal, settings);
+    const Roadmap roadmap(scene.environment(), requestFor(onGridPorts()), settings);
     int straights = 0, bends = 0;
     for (int d = 0; d < roadmap.directions().size(); ++d)
     {
@@ -521,23 +533,23 @@ TEST(NominalRouter, LimitsAndCancellation)
     const Scene scene = test::wallScene();
     const Ports ports = onGridPorts();
     {
-        RouterSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
+        RoutingSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
         settings.timeLimit = 1e-7;
-        NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
+        NominalRouter router(scene.environment(), requestFor(ports), settings);
         const RouterResult result = router.solve();
         EXPECT_EQ(result.status, RouterStatus::TimeLimit);
         EXPECT_NE(result.message.find("time limit"), std::string::npos);
     }
     {
         std::atomic<bool> cancel{true};
-        NominalRouter router(scene.environment(), ports.start, ports.goal,
+        NominalRouter router(scene.environment(), requestFor(ports),
                              smallSettings(SearchStrategy::AStarSweep, true));
         EXPECT_EQ(router.solve(&cancel).status, RouterStatus::Cancelled);
     }
     {
-        RouterSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
+        RoutingSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
         settings.memoryLimit = 20000;
-        NominalRouter router(scene.environment(), ports.start, ports.goal, settings);
+        NominalRouter router(scene.environment(), requestFor(ports), settings);
         const RouterResult result = router.solve();
         EXPECT_EQ(result.status, RouterStatus::MemoryLimit);
         EXPECT_NE(result.message.find("memory cap"), std::string::npos) << result.message;
@@ -549,10 +561,10 @@ TEST(NominalRouter, ProgressIsReportedAndResultsAreDeterministic)
     const Scene scene = test::wallScene();
     const Ports ports = offGridPorts();
     std::vector<std::string> phases;
-    const RouterSettings settings = smallSettings(SearchStrategy::BiAStar, true);
-    NominalRouter first(scene.environment(), ports.start, ports.goal, settings);
+    const RoutingSettings settings = smallSettings(SearchStrategy::BiAStar, true);
+    NominalRouter first(scene.environment(), requestFor(ports), settings);
     const RouterResult a = first.solve(nullptr, [&phases](const RouterProgress &p) { phases.push_back(p.phase); });
-    NominalRouter second(scene.environment(), ports.start, ports.goal, settings);
+    NominalRouter second(scene.environment(), requestFor(ports), settings);
     const RouterResult b = second.solve();
     ASSERT_TRUE(a.solved());
     ASSERT_TRUE(b.solved());
@@ -569,18 +581,18 @@ TEST(NominalRouter, ProgressIsReportedAndResultsAreDeterministic)
 TEST(NominalRouter, BadInputThrows)
 {
     const Scene scene = test::freeScene();
-    RouterSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
-    EXPECT_THROW(NominalRouter(scene.environment(), Pose::make({500, 0, 0}, {1, 0, 0}), onGridPorts().goal, settings)
+    RoutingSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
+    EXPECT_THROW(NominalRouter(scene.environment(), requestFor({Pose::make({500, 0, 0}, {1, 0, 0}), onGridPorts().goal}), settings)
                      .solve(),
                  InvalidArgument);
     settings.gridSpacing = -1.0;
-    EXPECT_THROW(NominalRouter(scene.environment(), onGridPorts().start, onGridPorts().goal, settings), InvalidArgument);
+    EXPECT_THROW(NominalRouter(scene.environment(), requestFor(onGridPorts()), settings), InvalidArgument);
     settings = smallSettings(SearchStrategy::Dijkstra, false);
     RoutingEnvironment env = scene.environment();
     env.isSegmentFree = nullptr;
-    EXPECT_THROW(NominalRouter(env, onGridPorts().start, onGridPorts().goal, settings), InvalidArgument);
+    EXPECT_THROW(NominalRouter(env, requestFor(onGridPorts()), settings), InvalidArgument);
     env = scene.environment();
     env.clearanceCost = nullptr;
     settings.weights.clearance = 1.0;
-    EXPECT_THROW(NominalRouter(env, onGridPorts().start, onGridPorts().goal, settings).solve(), InvalidArgument);
+    EXPECT_THROW(NominalRouter(env, requestFor(onGridPorts()), settings).solve(), InvalidArgument);
 }

@@ -70,9 +70,9 @@ namespace flexroute
             options.threads = threads;
             const std::shared_ptr<const World> world = World::build(scenario, options);
             EXPECT_GT(world->triangleCount(), 6000u);
-            RouterSettings settings = RouterSettings::fromScenario(scenario);
+            RoutingSettings settings = scenario.routing;
             settings.threads = threads;
-            NominalRouter router(makeWorldEnvironment(world, scenario.component), scenario.start, scenario.goal,
+            NominalRouter router(makeWorldEnvironment(world, scenario.component), RouteRequest::fromScenario(scenario),
                                  settings);
             return router.solve();
         }
@@ -132,7 +132,7 @@ namespace flexroute
         const auto run = [&](int threads) {
             // A fresh Sweep each time: its edge cache must not carry over.
             // With a clearance weight, so that the field costs use the world's clearance cost too.
-            const Sweep sweep(grid, environment, RoutingWeights{1.0, 0.5, 0.0}, kPi * 25.0, 2.5);
+            const Sweep sweep(grid, environment, RoutingCost(RoutingWeights{1.0, 0.5, 0.0}, 5.0, 2.5, environment.clearanceCost));
             return sweep.run(scenario.start.position, scenario.goal.position,
                              std::chrono::steady_clock::time_point::max(), nullptr, threads);
         };
@@ -153,7 +153,7 @@ namespace flexroute
 
     TEST(RouterThreads, ZeroThreadsIsRejectedWithTheSettingsName)
     {
-        RouterSettings settings;
+        RoutingSettings settings;
         settings.threads = 0;
         try
         {

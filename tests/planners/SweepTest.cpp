@@ -30,7 +30,7 @@ namespace
             env.blockedDistance = scene.tubeRadius;
         }
         const SpatialGrid grid(scene.bounds, 10.0);
-        const Sweep s(grid, env, RoutingWeights{1.0, 0.0, 0.0}, 0.0, 2.5);
+        const Sweep s(grid, env, RoutingCost(RoutingWeights{1.0, 0.0, 0.0}, 1.0, 2.5, {}));
         return s.run(start, goal, std::chrono::steady_clock::time_point::max(), nullptr);
     }
 }  // namespace

@@ -65,10 +65,10 @@ namespace
     RouterResult routeTori(SearchStrategy strategy, bool sweep)
     {
         const Scenario scenario = threeTori();
-        RouterSettings settings = RouterSettings::fromScenario(scenario);
+        RoutingSettings settings = scenario.routing;
         settings.strategy = strategy;
         settings.sweep = sweep;
-        NominalRouter router(makeWorldEnvironment(toriWorld(), scenario.component), scenario.start, scenario.goal,
+        NominalRouter router(makeWorldEnvironment(toriWorld(), scenario.component), RouteRequest::fromScenario(scenario),
                              settings);
         return router.solve();
     }
@@ -123,8 +123,8 @@ TEST(ThreeTori, LibrarySealedBoxHasNoRoute)
 {
     const Scenario scenario = readScenario(std::string(FLEXROUTE_SOURCE_DIR) + "/scenarios/sealed-box.yaml");
     const std::shared_ptr<const World> world = World::build(scenario);
-    NominalRouter router(makeWorldEnvironment(world, scenario.component), scenario.start, scenario.goal,
-                         RouterSettings::fromScenario(scenario));
+    NominalRouter router(makeWorldEnvironment(world, scenario.component), RouteRequest::fromScenario(scenario),
+                         scenario.routing);
     const RouterResult result = router.solve();
     EXPECT_EQ(result.status, RouterStatus::NoRoute) << result.message;
     EXPECT_FALSE(std::isfinite(result.stats.sweepOptimum));

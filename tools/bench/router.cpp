@@ -59,9 +59,9 @@ namespace
         return it->second;
     }
 
-    RouterResult solveOnce(const Prepared &p, const RouterSettings &settings)
+    RouterResult solveOnce(const Prepared &p, const RoutingSettings &settings)
     {
-        NominalRouter router(makeWorldEnvironment(p.world, p.scenario.component), p.scenario.start, p.scenario.goal,
+        NominalRouter router(makeWorldEnvironment(p.world, p.scenario.component), RouteRequest::fromScenario(p.scenario),
                              settings);
         return router.solve();
     }
@@ -92,7 +92,7 @@ namespace
     void Table1(benchmark::State &state)
     {
         const Prepared &p = prepared("three-tori");
-        RouterSettings settings = RouterSettings::fromScenario(p.scenario);
+        RoutingSettings settings = p.scenario.routing;
         settings.strategy = static_cast<SearchStrategy>(state.range(0));
         settings.sweep = state.range(1) != 0;
         settings.lazyEdgeTests = state.range(2) != 0;
@@ -108,7 +108,7 @@ namespace
     void Resolution(benchmark::State &state)
     {
         const Prepared &p = prepared("three-tori");
-        RouterSettings settings = RouterSettings::fromScenario(p.scenario);
+        RoutingSettings settings = p.scenario.routing;
         settings.gridSpacing = static_cast<double>(state.range(0)) / 10.0;
         settings.directionResolution = static_cast<int>(state.range(1));
         settings.strategy = SearchStrategy::AStarSweep;
@@ -123,7 +123,7 @@ namespace
     void SealedBox(benchmark::State &state)
     {
         const Prepared &p = prepared("sealed-box");
-        const RouterSettings settings = RouterSettings::fromScenario(p.scenario);
+        const RoutingSettings settings = p.scenario.routing;
         RouterResult result;
         for (auto _ : state)
             result = solveOnce(p, settings);
@@ -193,7 +193,7 @@ namespace
     void EngineBayRoute(benchmark::State &state)
     {
         const Prepared &p = engineBay();
-        RouterSettings settings = RouterSettings::fromScenario(p.scenario);
+        RoutingSettings settings = p.scenario.routing;
         settings.weights = priority(static_cast<int>(state.range(0)));
         settings.lazyEdgeTests = state.range(2) != 0;
         settings.timeLimit = 120.0;
@@ -212,7 +212,7 @@ namespace
         for (auto _ : state)
         {
             const std::clock_t before = std::clock();
-            NominalRouter router(environment, p.scenario.start, p.scenario.goal, settings);
+            NominalRouter router(environment, RouteRequest::fromScenario(p.scenario), settings);
             result = router.solve();
             cpuSeconds = static_cast<double>(std::clock() - before) / CLOCKS_PER_SEC;
         }

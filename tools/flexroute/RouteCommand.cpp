@@ -83,12 +83,30 @@ namespace flexroute::cli
             return options;
         }
 
-        /** The router's own range checks, reported like every other scenario error (file, key, problem). */
-        void validateRoutingSettings(const Scenario &scenario)
+        /** The command-line option that overrides the routing setting \e key ("weights.length" ->
+            "weight-length", "grid_spacing" -> "grid-spacing"); see applyOverrides. */
+        std::string overrideOption(const std::string &key)
+        {
+            std::string option = key.rfind("weights.", 0) == 0 ? "weight-" + key.substr(8) : key;
+            std::replace(option.begin(), option.end(), '_', '-');
+            return option;
+        }
+
+        /** The router's own range checks, reported like every other scenario error: a setting the
+            command line gave by its option, one from the file by its key path (file, key, problem). */
+        void validateRoutingSettings(const po::variables_map &variables, const Scenario &scenario)
         {
             try
             {
-                RouterSettings::fromScenario(scenario).validate();
+                scenario.routing.validate();
+                RouteRequest::fromScenario(scenario).validate();
+            }
+            catch (const RoutingSettingError &error)
+            {
+                const std::string option = overrideOption(error.key());
+                if (variables.count(option))
+                    throw ScenarioError("command line", "--" + option, error.problem());
+                throw ScenarioError(scenario.sourceFile, "routing." + error.key(), error.problem());
             }
             catch (const ScenarioError &)
             {
@@ -116,7 +134,8 @@ namespace flexroute::cli
             return limits;
         }
 
-        /** Applies the command-line overrides; they take precedence over the file. */
+        /** Applies the command-line overrides (option = overrideOption(key)); they take precedence over
+            the file. */
         void applyOverrides(const po::variables_map &variables, Scenario &scenario)
         {
             RoutingSettings &routing = scenario.routing;
@@ -177,9 +196,9 @@ namespace flexroute::cli
         RoutingOutcome routeNominal(const Scenario &scenario, const std::shared_ptr<const World> &world,
                                     const RunLimits &limits, const Progress &progress)
         {
-            RouterSettings settings = RouterSettings::fromScenario(scenario);
+            RoutingSettings settings = scenario.routing;
             settings.threads = limits.threads;
-            NominalRouter router(makeWorldEnvironment(world, scenario.component), scenario.start, scenario.goal,
+            NominalRouter router(makeWorldEnvironment(world, scenario.component), RouteRequest::fromScenario(scenario),
                                  settings);
             std::string lastPhase;
             RoutingOutcome outcome;
@@ -269,7 +288,7 @@ namespace flexroute::cli
             progress.stage("reading", path);
             scenario = readScenario(path);
             applyOverrides(*variables, scenario);
-            validateRoutingSettings(scenario);
+            validateRoutingSettings(*variables, scenario);
             WorldOptions worldOptions;
             worldOptions.threads = limits.threads;
             world = World::build(scenario, worldOptions,

@@ -14,7 +14,8 @@ namespace flexroute
 {
     /** \brief A scenario set up for OMPL: the route space with the component's rules, bounded by the
         World, a WorldValidityChecker, a RouteMotionValidator with the world's route collision test,
-        the routing objective of the scenario's weights, and the two ports as start and goal. */
+        the router's Eq. 12 as the objective (the scenario's weights, the component's radius, the
+        router's quadrature step), and the two ports as start and goal. */
     struct RoutingProblem
     {
         Scenario scenario;

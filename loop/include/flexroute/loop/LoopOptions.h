@@ -42,7 +42,7 @@ namespace flexroute
             which the scenario format does not bound above. */
         std::size_t refineMemoryLimit{std::size_t(1) << 30};
         /** \brief Threads of the loop's parallel parts, >= 1: the router's R³ sweep
-            (RouterSettings::threads). Refinement is sequential. Results do not depend on it. */
+            (RoutingSettings::threads). Refinement is sequential. Results do not depend on it. */
         int threads{2};
         /** \brief Refiner settings; minBendRadius is overwritten with the component's r_min. The
             refiner asks for the strict bend limit at full gravity, so that a refined q* is `feasible`

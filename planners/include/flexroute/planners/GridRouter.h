@@ -3,13 +3,14 @@
 
 #include <atomic>
 #include <memory>
+#include <string>
 #include <vector>
 
 #include <ompl/base/Planner.h>
 
 #include "flexroute/planners/NominalRouter.h"
-#include "flexroute/planners/RouterSettings.h"
 #include "flexroute/planners/RoutingEnvironment.h"
+#include "flexroute/scenarios/RoutingSettings.h"
 
 namespace flexroute
 {
@@ -24,28 +25,39 @@ namespace flexroute
         solution" after an exhaustive search means none exists at this resolution.
 
         Works in SimpleSetup with one start state and a goal that is a single state (GoalState).
-        The solution is a PathGeometric whose states are the poses at the joints of the route's
-        construction segments, so RouteStateSpace's steering between consecutive states reproduces
-        each segment (exactly when the rules allow a single bend radius; with several radii the
-        steering may choose another allowed radius for a bend).
+        The solution is a PathGeometric whose states are the poses at every joint of the route's
+        construction segments (collinear straight steps included), so RouteStateSpace's steering
+        between consecutive states reproduces each segment (exactly when the rules allow a single
+        bend radius; with several radii the steering may choose another allowed radius for a bend)
+        and a RoutingObjective with the router's weights, radius and quadrature step gives the path
+        the router's cost (Simpson per construction segment, as the router sums it).
 
         Collision: the RoutingEnvironment given at construction (e.g. makeWorldEnvironment), or,
         without one, construction segments sampled at the space's validity resolution and checked
         with the SpaceInformation's state validity checker.
 
-        Every routing parameter is a declared parameter (grid_spacing, direction_resolution,
-        strategy 0–4 = dijkstra, bidijkstra, astar-euclid, astar-sweep, bi-astar, sweep, the three
-        weights, exclusion_start, exclusion_step); progress properties "best cost REAL" and
+        The problem is OMPL's: the ports are the problem definition's start and goal states, the
+        manufacturing rules the RouteStateSpace's (RouteStateSpace::rules()); only the tube radius
+        (for the cross-section A of Eq. 12's clearance term) is given at construction.
+
+        The routing parameters are declared OMPL parameters, each mapped onto a RoutingSettings
+        field: grid_spacing, direction_resolution, strategy (by name: dijkstra, bidijkstra,
+        astar-euclid, astar-sweep, bi-astar — OMPL's enum convention, a string parameter whose range
+        lists the names), sweep, lazy_edge_tests, weight_length, weight_clearance, weight_segments,
+        exclusion_start, exclusion_step; progress properties "best cost REAL" and
         "expansions INTEGER". */
     class GridRouter : public ompl::base::Planner
     {
     public:
-        /** \brief A planner testing segments with \e environment.
-            \throws InvalidArgument if the space is not a RouteStateSpace or the settings are invalid. */
-        GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingEnvironment environment, RouterSettings settings);
+        /** \brief A planner testing segments with \e environment, searching with \e settings, for a
+            component of radius \e tubeRadius [mm].
+            \throws InvalidArgument if the space is not a RouteStateSpace, the settings are invalid
+            (RoutingSettingError) or the radius is not finite and > 0. */
+        GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingEnvironment environment, RoutingSettings settings,
+                   double tubeRadius);
 
         /** \brief A planner testing segments with the SpaceInformation's state validity checker. */
-        GridRouter(const ompl::base::SpaceInformationPtr &si, RouterSettings settings);
+        GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingSettings settings, double tubeRadius);
 
         ~GridRouter() override;
 
@@ -67,13 +79,17 @@ namespace flexroute
         /** \brief N_D (1–3 sensible): 26, 98 or 290 directions. */
         void setDirectionResolution(int n) { settings_.directionResolution = n; }
         int getDirectionResolution() const { return settings_.directionResolution; }
-        /** \brief Strategy 0–4 (see the class comment); 3 (A* with π_G) is the fastest. */
-        void setStrategy(int s);
-        int getStrategy() const { return static_cast<int>(settings_.strategy); }
+        /** \brief The search strategy; AStarSweep (A* with π_G) is the fastest. */
+        void setStrategy(SearchStrategy strategy) { settings_.strategy = strategy; }
+        SearchStrategy getStrategy() const { return settings_.strategy; }
+        /** \brief The strategy by its name (the `strategy` parameter).
+            \throws InvalidArgument naming the known strategies when \e name is none of them. */
+        void setStrategyName(const std::string &name);
+        std::string getStrategyName() const { return toString(settings_.strategy); }
         /** \brief Exclusion by the R³ sweep (Eq. 13) on or off. */
         void setSweep(bool on) { settings_.sweep = on; }
         bool getSweep() const { return settings_.sweep; }
-        /** \brief RouterSettings::lazyEdgeTests. */
+        /** \brief RoutingSettings::lazyEdgeTests. */
         void setLazyEdgeTests(bool on) { settings_.lazyEdgeTests = on; }
         bool getLazyEdgeTests() const { return settings_.lazyEdgeTests; }
         /** \brief w_L >= 0. */
@@ -93,7 +109,9 @@ namespace flexroute
         double getExclusionStep() const { return settings_.exclusionStep; }
 
         /** \brief The current settings (changed by the parameter setters). */
-        const RouterSettings &settings() const { return settings_; }
+        const RoutingSettings &settings() const { return settings_; }
+        /** \brief The component radius [mm] (the cross-section of the clearance term). */
+        double tubeRadius() const { return tubeRadius_; }
         /** \brief The result of the last solve (status NoRoute before any). */
         const RouterResult &lastResult() const { return result_; }
 
@@ -104,7 +122,8 @@ namespace flexroute
 
         RoutingEnvironment environment_;
         bool ownEnvironment_{false};
-        RouterSettings settings_;
+        RoutingSettings settings_;
+        double tubeRadius_;
         RouterResult result_;
         std::vector<ompl::base::State *> exploredStates_;
         std::vector<ompl::base::State *> pathStates_;

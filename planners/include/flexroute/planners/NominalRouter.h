@@ -6,10 +6,10 @@
 
 #include "flexroute/planners/Roadmap.h"
 #include "flexroute/planners/RouterResult.h"
-#include "flexroute/planners/RouterSettings.h"
+#include "flexroute/planners/RouteRequest.h"
 #include "flexroute/planners/RoutingEnvironment.h"
 #include "flexroute/planners/Sweep.h"
-#include "flexroute/geometry/Pose.h"
+#include "flexroute/scenarios/RoutingSettings.h"
 
 namespace flexroute
 {
@@ -33,16 +33,20 @@ namespace flexroute
     class NominalRouter
     {
     public:
-        /** \brief \throws InvalidArgument on invalid settings, a missing environment function or a
-            port outside the bounds. */
-        NominalRouter(RoutingEnvironment environment, const Pose &start, const Pose &goal, RouterSettings settings);
+        /** \brief A router for \e request in \e environment, searching as \e settings say.
+            \throws InvalidArgument on invalid settings (RoutingSettingError) or request, or a missing
+            environment function. */
+        NominalRouter(RoutingEnvironment environment, RouteRequest request, RoutingSettings settings);
 
         /** \brief Routes. \e cancel (may be null) is polled in every loop; raising it ends the solve
             with status Cancelled. \throws whatever the environment's functions throw. */
         RouterResult solve(const std::atomic<bool> *cancel = nullptr, const RouterProgressCallback &progress = {});
 
         /** \brief The validated settings. */
-        const RouterSettings &settings() const { return settings_; }
+        const RoutingSettings &settings() const { return settings_; }
+
+        /** \brief The request (ports, rules, tube radius). */
+        const RouteRequest &request() const { return request_; }
 
         /** \brief The roadmap of the last solve (null before the first). */
         const Roadmap *roadmap() const { return roadmap_.get(); }
@@ -52,9 +56,8 @@ namespace flexroute
 
     private:
         RoutingEnvironment environment_;
-        Pose start_;
-        Pose goal_;
-        RouterSettings settings_;
+        RouteRequest request_;
+        RoutingSettings settings_;
         std::unique_ptr<Roadmap> roadmap_;
         std::unique_ptr<SweepResult> sweep_;
     };

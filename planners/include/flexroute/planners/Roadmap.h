@@ -7,13 +7,15 @@
 
 #include "flexroute/planners/DirectionGrid.h"
 #include "flexroute/planners/NodeTable.h"
-#include "flexroute/planners/RouterSettings.h"
+#include "flexroute/planners/RouteRequest.h"
+#include "flexroute/planners/RoutingCost.h"
 #include "flexroute/planners/RoutingEnvironment.h"
 #include "flexroute/planners/SpatialGrid.h"
 #include "flexroute/planners/Stencil.h"
 #include "flexroute/geometry/Pose.h"
 #include "flexroute/geometry/Route.h"
 #include "flexroute/geometry/Steering.h"
+#include "flexroute/scenarios/RoutingSettings.h"
 
 namespace flexroute
 {
@@ -57,13 +59,12 @@ namespace flexroute
         is tested against the world only when a search first needs it. The direct start-goal
         steering is a connection too.
 
-        Edge cost (Eq. 12): w_L·length + w_φ·A·∫φ ds + w_N if the edge is a bend, with A = π·radius²
-        the tube's cross-section (the volume integral of φ over the tube approximated by A times the
-        centre-line integral) and ∫φ ds by composite Simpson with step clearanceStep. N of Eq. 12
-        counts the route's construction segments after collinear straight steps are merged into
-        their neighbours, i.e. its bends: a straight grid step only continues a straight run and
-        costs no w_N (charging it would make w_N a length penalty quantised to grid steps). The same
-        holds for the port connections: w_N per bend of the steered path.
+        Edge cost: Eq. 12 of the edge's construction segment (RoutingCost: w_L·length + w_φ·A·∫φ ds,
+        + w_N if the edge is a bend), ∫φ ds by composite Simpson at the settings' quadrature step
+        from a table of each stencil edge's nodes (QuadratureTable). A straight grid step only
+        continues a straight run and costs no w_N (charging it would make w_N a length penalty
+        quantised to grid steps). The port connections cost RoutingCost::pathCost of their steered
+        path: w_N per bend.
 
         Not thread-safe: one search at a time. */
     class Roadmap
@@ -73,9 +74,10 @@ namespace flexroute
         static constexpr std::uint32_t kGoalSlot = 1;
         static constexpr std::uint32_t kNoSlot = NodeTable::kNone;
 
-        /** \brief \throws InvalidArgument if env.isSegmentFree is empty, w_φ > 0 without
-            env.clearanceCost, a setting is out of range, or a port lies outside the bounds. */
-        Roadmap(RoutingEnvironment environment, const Pose &start, const Pose &goal, const RouterSettings &settings);
+        /** \brief The roadmap of \e request in \e environment.
+            \throws InvalidArgument if env.isSegmentFree is empty, w_φ > 0 without env.clearanceCost,
+            a setting (RoutingSettingError) or the request is invalid, or a port lies outside the bounds. */
+        Roadmap(RoutingEnvironment environment, const RouteRequest &request, const RoutingSettings &settings);
 
         /** \brief V_p. */
         const SpatialGrid &grid() const { return grid_; }
@@ -84,13 +86,17 @@ namespace flexroute
         /** \brief E_0. */
         const Stencil &stencil() const { return stencil_; }
         /** \brief The validated settings. */
-        const RouterSettings &settings() const { return settings_; }
+        const RoutingSettings &settings() const { return settings_; }
+        /** \brief The request: the ports (directions normalised), the rules and the tube radius. */
+        const RouteRequest &request() const { return request_; }
+        /** \brief Eq. 12 with the settings' weights and quadrature step and the request's tube radius. */
+        const RoutingCost &cost() const { return cost_; }
         /** \brief The environment (isPortSegmentFree filled in). */
         const RoutingEnvironment &environment() const { return environment_; }
         /** \brief Q_S (direction normalised). */
-        const Pose &start() const { return start_; }
+        const Pose &start() const { return request_.start; }
         /** \brief Q_G (direction normalised). */
-        const Pose &goal() const { return goal_; }
+        const Pose &goal() const { return request_.goal; }
 
         /** \brief The id of node (point, direction). */
         std::uint64_t nodeId(std::int64_t point, int direction) const
@@ -150,13 +156,6 @@ namespace flexroute
         /** \brief Index of the goal connection from \e node, or -1. */
         int goalConnectionIndex(std::uint64_t node) const { return connectionIndex(goalIndex_, node); }
 
-        /** \brief Eq. 12 of one construction segment: w_L·length + w_φ·A·∫φ ds, + w_N when it is a
-            bend (see the class comment). */
-        double segmentCost(const ConstructionSegment &segment) const;
-        /** \brief The w_N share of segmentCost: w_N for a bend, 0 for a straight line. */
-        double bendWeight(const ConstructionSegment &segment) const;
-        /** \brief ∫φ ds along the segment (composite Simpson). */
-        double clearanceIntegral(const ConstructionSegment &segment) const;
         /** \brief True when the whole centre-line of \e segment is inside the bounds (it lies in the
             triangle of its start, corner and end). */
         bool insideBounds(const ConstructionSegment &segment) const;
@@ -173,32 +172,20 @@ namespace flexroute
         static int connectionIndex(const std::vector<std::pair<std::uint64_t, int>> &index, std::uint64_t node);
         std::vector<PortConnection> connectPort(const Pose &port, bool isStart) const;
         bool connectionFree(const SteeredPath &path, bool isStart) const;
-        double connectionCost(const SteeredPath &path) const;
 
         RoutingEnvironment environment_;
-        Pose start_;
-        Pose goal_;
-        RouterSettings settings_;
+        RouteRequest request_;
+        RoutingSettings settings_;
         SpatialGrid grid_;
         DirectionGrid directions_;
         Stencil stencil_;
         Steering steering_;
         std::uint64_t directionCount_;
-        double area_;
-        double clearanceStep_;
+        RoutingCost cost_;
         std::vector<std::vector<double>> lowerBound_;
-        /** The clearance quadrature of every stencil edge (w_φ > 0 only): Simpson's points relative
-            to the edge's start node and their weights, computed once instead of per placement. */
-        struct Quadrature
-        {
-            std::vector<Eigen::Vector3d> points;
-            std::vector<double> weights;
-            std::vector<std::size_t> begin;  // edge d·K + k owns points [begin[e], begin[e + 1])
-        };
-        Quadrature quadrature_;
-        void buildQuadrature();
-        /** Even number of Simpson intervals of at most clearanceStep_ on a centre-line of \e length. */
-        int simpsonIntervals(double length) const;
+        /** The clearance quadrature of every stencil edge (w_φ > 0 only), relative to the edge's
+            start node: entry d·K + k is stencil edge k of direction d. */
+        QuadratureTable quadrature_;
         double placedClearanceIntegral(std::uint32_t slot, int k) const;
 
         NodeTable table_;

@@ -16,7 +16,7 @@ namespace flexroute
         Solved,       ///< the cheapest route found on the (possibly μ-restricted) roadmap
         NoRoute,      ///< the roadmap at this resolution holds no route (the reachable part was exhausted)
         TimeLimit,    ///< the time limit ran out first
-        MemoryLimit,  ///< the roadmap outgrew RouterSettings::memoryLimit
+        MemoryLimit,  ///< the sweep, roadmap or search outgrew RoutingSettings::memoryLimit
         Cancelled     ///< the cancellation flag was raised
     };
 

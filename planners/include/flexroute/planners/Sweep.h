@@ -8,9 +8,9 @@
 
 #include <Eigen/Core>
 
+#include "flexroute/planners/RoutingCost.h"
 #include "flexroute/planners/RoutingEnvironment.h"
 #include "flexroute/planners/SpatialGrid.h"
-#include "flexroute/scenarios/Scenario.h"
 
 namespace flexroute
 {
@@ -38,9 +38,9 @@ namespace flexroute
         (an edge joins a point to each of its 26 neighbours when the straight tube between them is
         free) from p_S and from p_G, run in two threads, giving π_S, π_G and π_SG.
 
-        Edge cost: w_L·length + w_φ·A·∫φ ds, the roadmap's Eq. 12 without its per-bend w_N (a
-        straight grid edge has no bend, and a field of bend counts would not bound the roadmap's
-        cost-to-go any better). A port off the
+        Edge cost: RoutingCost::lineCost, w_L·length + w_φ·A·∫φ ds, the roadmap's Eq. 12 without its
+        per-bend w_N (a straight grid edge has no bend, and a field of bend counts would not bound
+        the roadmap's cost-to-go any better). A port off the
         grid is joined by straight segments to the (up to 8) corners of its grid cell. The two
         threads share one validity cache of the grid edges (atomic bit masks), so each grid edge is
         tested at most about once. With RoutingEnvironment::coarseDistance, an edge whose two ends
@@ -51,9 +51,9 @@ namespace flexroute
     class Sweep
     {
     public:
-        /** \brief \e area is the tube cross-section A used with w_φ; \e clearanceStep the quadrature step. */
-        Sweep(const SpatialGrid &grid, const RoutingEnvironment &environment, const RoutingWeights &weights,
-              double area, double clearanceStep);
+        /** \brief The sweep of \e grid in \e environment (its tube test and distance functions), with
+            the grid edges costed by \e cost (whose φ is used when w_φ > 0). */
+        Sweep(const SpatialGrid &grid, const RoutingEnvironment &environment, RoutingCost cost);
 
         /** \brief Runs both sweeps: on two threads when \e threads >= 2, else π_S then π_G on the
             calling thread (the same fields either way). Stops early (status TimeLimit / Cancelled)
@@ -70,15 +70,12 @@ namespace flexroute
         SweepResult::Status field(const Eigen::Vector3d &source, std::vector<double> &cost,
                                   std::chrono::steady_clock::time_point deadline, const std::atomic<bool> *cancel,
                                   std::uint64_t &checked) const;
-        double edgeCost(const Eigen::Vector3d &a, const Eigen::Vector3d &b) const;
         double pointDistance(std::int64_t point, const Eigen::Vector3i &c) const;
         bool gridEdgeFree(std::int64_t point, const Eigen::Vector3i &c, int neighbour, std::uint64_t &checked) const;
 
         const SpatialGrid &grid_;
         const RoutingEnvironment &environment_;
-        RoutingWeights weights_;
-        double area_;
-        double clearanceStep_;
+        RoutingCost cost_;
         std::vector<Eigen::Vector3i> neighbours_;  // 26 offsets; the first 13 are the "positive" half
         std::vector<int> opposite_;
         mutable std::vector<std::atomic<std::uint32_t>> checkedMask_;

@@ -32,6 +32,10 @@ namespace flexroute
         double length{1.0};     ///< w_L per mm of length
         double clearance{0.0};  ///< w_φ per mm³ of clearance cost A·∫φ ds
         double segments{0.0};   ///< w_N per bend
+
+        /** \brief \throws RoutingSettingError (key weights.length, weights.clearance or
+            weights.segments) unless each weight is finite and >= 0. */
+        void validate() const;
     };
 
     /** \brief A routing setting out of its range. what() is "routing setting <key> = <value>
