@@ -3,6 +3,7 @@
 #include <chrono>
 #include <cmath>
 #include <limits>
+#include <optional>
 #include <sstream>
 
 #include "flexroute/planners/RoadmapSearch.h"
@@ -23,11 +24,6 @@ namespace flexroute
             return std::chrono::duration<double>(to - from).count();
         }
 
-        bool needsFields(SearchStrategy strategy)
-        {
-            return strategy == SearchStrategy::AStarSweep || strategy == SearchStrategy::BiAStar;
-        }
-
         std::string megabytes(std::size_t bytes)
         {
             std::ostringstream out;
@@ -35,18 +31,260 @@ namespace flexroute
             return out.str();
         }
 
-        void report(const RouterProgressCallback &progress, const char *phase, std::uint64_t extractions, double mu,
-                    Clock::time_point started)
+        /** One NominalRouter::solve: the steps of Algorithm 1 (preparation, the R³ sweep, the μ loop
+            with its exclusion refinement, the completeness pass) on the router's roadmap and sweep,
+            sharing the clock, the limits, the statistics and the last search's outcome. */
+        class Solve
         {
-            if (!progress)
-                return;
-            RouterProgress p;
-            p.phase = phase;
-            p.heapExtractions = extractions;
-            p.exclusionFactor = mu;
-            p.elapsed = seconds(started, Clock::now());
-            progress(p);
-        }
+        public:
+            Solve(const RoutingEnvironment &environment, const RouteRequest &request, const RoutingSettings &settings,
+                  std::unique_ptr<Roadmap> &roadmap, std::unique_ptr<SweepResult> &sweep,
+                  const std::atomic<bool> *cancel, const RouterProgressCallback &progress)
+              : environment_(environment)
+              , request_(request)
+              , settings_(settings)
+              , roadmap_(roadmap)
+              , sweep_(sweep)
+              , cancel_(cancel)
+              , progress_(progress)
+              , started_(Clock::now())
+              , deadline_(started_ +
+                          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings.timeLimit)))
+            {
+            }
+
+            RouterResult run()
+            {
+                if (std::optional<RouterResult> ended = prepare())
+                    return *ended;
+                if (usesSweep())
+                    if (std::optional<RouterResult> ended = runSweep())
+                        return *ended;
+                const Clock::time_point searchStart = Clock::now();
+                const bool excludedSomething = searchRoadmap();
+                if (outcome_.status == SearchOutcome::Status::Exhausted && excludedSomething && settings_.completenessPass)
+                    search(SearchStrategy::BiDijkstra, kInfinity, 0.0);  // the completeness pass
+                stats().searchTime = seconds(searchStart, Clock::now());
+                return answer(excludedSomething);
+            }
+
+        private:
+            RouterStats &stats() { return result_.stats; }
+
+            void report(const char *phase, std::uint64_t extractions, double mu) const
+            {
+                if (!progress_)
+                    return;
+                RouterProgress p;
+                p.phase = phase;
+                p.heapExtractions = extractions;
+                p.exclusionFactor = mu;
+                p.elapsed = seconds(started_, Clock::now());
+                progress_(p);
+            }
+
+            RouterResult finish(RouterStatus status, std::string message)
+            {
+                result_.status = status;
+                result_.message = std::move(message);
+                stats().totalTime = seconds(started_, Clock::now());
+                if (roadmap_)
+                {
+                    stats().edgesChecked = roadmap_->edgesChecked();
+                    stats().roadmapNodes = roadmap_->slotCount() - 2;
+                    stats().roadmapBytes = roadmap_->memoryBytes();
+                }
+                report("done", stats().heapExtractions, stats().exclusionFactor);
+                return result_;
+            }
+
+            /** 1. The grids, the stencil and the port connections; an answer when a port has none. */
+            std::optional<RouterResult> prepare()
+            {
+                report("prepare", 0, 0.0);
+                roadmap_ = std::make_unique<Roadmap>(environment_, request_, settings_);
+                sweep_.reset();
+                roadmap_->connectPorts();
+                stats().prepareTime = seconds(started_, Clock::now());
+                if (roadmap_->startConnections().empty() && !roadmap_->directConnection())
+                    return finish(RouterStatus::NoRoute, "the start port cannot be joined to any roadmap node inside the "
+                                                         "bounds (no steerable connection)");
+                if (roadmap_->goalConnections().empty() && !roadmap_->directConnection())
+                    return finish(RouterStatus::NoRoute, "the goal port cannot be joined to any roadmap node inside the "
+                                                         "bounds (no steerable connection)");
+                return std::nullopt;
+            }
+
+            /** The sweep runs for the exclusion and for the strategies whose heuristic is its π field. */
+            bool usesSweep() const
+            {
+                return settings_.sweep || heuristicOf(settings_.strategy) == SearchHeuristic::SweepField;
+            }
+
+            /** 2. The R³ sweep; an answer when it is over the memory cap, cancelled or out of time. */
+            std::optional<RouterResult> runSweep()
+            {
+                const std::size_t estimate = Sweep::memoryEstimate(roadmap_->grid());
+                if (estimate > settings_.memoryLimit)
+                    return finish(RouterStatus::MemoryLimit,
+                                  "the R3 sweep over " + std::to_string(roadmap_->grid().pointCount()) +
+                                      " grid points needs about " + megabytes(estimate) + ", above the memory cap of " +
+                                      megabytes(settings_.memoryLimit) + "; increase grid_spacing");
+                report("sweep", 0, 0.0);
+                const Clock::time_point sweepStart = Clock::now();
+                const Sweep sweep(roadmap_->grid(), roadmap_->environment(), roadmap_->cost());
+                sweep_ = std::make_unique<SweepResult>(
+                    sweep.run(request_.start.position, request_.goal.position, deadline_, cancel_, settings_.threads));
+                stats().sweepTime = seconds(sweepStart, Clock::now());
+                stats().sweepEdgesChecked = sweep_->edgesChecked;
+                stats().sweepOptimum = sweep_->optimum;
+                if (sweep_->status == SweepResult::Status::Cancelled)
+                    return finish(RouterStatus::Cancelled, "cancelled during the R3 sweep");
+                if (sweep_->status == SweepResult::Status::TimeLimit)
+                    return finish(RouterStatus::TimeLimit,
+                                  "time limit of " + formatNumber(settings_.timeLimit) + " s reached during the R3 sweep");
+                return std::nullopt;
+            }
+
+            /** One roadmap search; its outcome becomes the current one and its figures join the statistics. */
+            SearchOutcome::Status search(SearchStrategy strategy, double threshold, double mu)
+            {
+                SearchSpec spec;
+                spec.strategy = strategy;
+                spec.sweep = sweep_.get();
+                spec.threshold = threshold;
+                spec.lazyEdgeTests = settings_.lazyEdgeTests;
+                SearchControl control;
+                control.deadline = deadline_;
+                control.cancel = cancel_;
+                control.memoryLimit = settings_.memoryLimit;
+                control.progress = progress_;
+                control.started = started_;
+                control.exclusionFactor = mu;
+                RoadmapSearch roadmapSearch(*roadmap_, spec);
+                outcome_ = roadmapSearch.run(control);
+                RouterStats &s = stats();
+                ++s.searches;
+                s.heapExtractions += outcome_.extractions;
+                s.collidingExtractions += outcome_.collidingExtractions;
+                s.heapSize = outcome_.heapSize;
+                s.nodesTouched += outcome_.nodesTouched;
+                s.exclusionFactor = mu;
+                return outcome_.status;
+            }
+
+            /** 3. Algorithm 1's searches: the μ loop on V_μ when the sweep excludes and reached p_G,
+                else one search of the whole roadmap (or none, when only the completeness pass can
+                decide). Returns whether the last search (or the sweep) excluded nodes that the
+                completeness pass would search. */
+            bool searchRoadmap()
+            {
+                if (settings_.sweep && std::isfinite(sweep_->optimum))
+                    return searchWithExclusion();
+                if (usesSweep() && !std::isfinite(sweep_->optimum) && settings_.completenessPass)
+                    return true;  // p_G unreachable on G_p: go straight to the completeness pass
+                if (settings_.sweep)
+                    return true;  // completeness pass disabled: nothing to search on an empty V_μ
+                search(settings_.strategy, kInfinity, 0.0);
+                return false;
+            }
+
+            /** The μ loop: V_μ for μ = exclusionStart, +exclusionStep, ... until a route is found or a
+                search excluded no node with finite π_SG. */
+            bool searchWithExclusion()
+            {
+                const double optimum = sweep_->optimum;
+                bool excludedSomething = false;
+                for (double mu = settings_.exclusionStart;; mu += settings_.exclusionStep)
+                {
+                    report("search", stats().heapExtractions, mu);
+                    const SearchOutcome::Status status = search(settings_.strategy, (1.0 + mu) * optimum, mu);
+                    excludedSomething = outcome_.excludedInfinite > 0;
+                    if (status == SearchOutcome::Status::Found && settings_.exclusionRefinement &&
+                        outcome_.excludedFinite > 0)
+                        refineExclusion(mu);
+                    if (status != SearchOutcome::Status::Exhausted || outcome_.excludedFinite == 0)
+                        break;
+                }
+                return excludedSomething;
+            }
+
+            /** The exclusion refinement: a route found on V_μ that costs more than the budget
+                (1 + μ)·π* met the budget, so one more search with room for every route up to
+                kRefinementSlack times as dear; the cheaper of the two routes is kept. */
+            void refineExclusion(double mu)
+            {
+                const double optimum = sweep_->optimum;
+                // The sweep's costs have no w_N (its grid steps are straight): compare the route's
+                // cost without the w_N of its bends.
+                const double comparable =
+                    outcome_.cost -
+                    settings_.weights.segments * static_cast<double>(roadmap_->buildRoute(outcome_.steps).bendCount());
+                if (!(comparable > (1.0 + mu) * optimum))
+                    return;
+                const SearchOutcome first = outcome_;
+                const double refined = kRefinementSlack * comparable / optimum - 1.0;
+                search(settings_.strategy, (1.0 + refined) * optimum, refined);
+                if (outcome_.status != SearchOutcome::Status::Found || outcome_.cost > first.cost)
+                {
+                    outcome_ = first;
+                    stats().exclusionFactor = mu;
+                }
+            }
+
+            /** 4. The answer of the last search. */
+            RouterResult answer(bool excludedSomething)
+            {
+                switch (outcome_.status)
+                {
+                    case SearchOutcome::Status::Found:
+                        break;
+                    case SearchOutcome::Status::Exhausted:
+                        return finish(RouterStatus::NoRoute, noRouteMessage(excludedSomething));
+                    case SearchOutcome::Status::TimeLimit:
+                        return finish(RouterStatus::TimeLimit, "time limit of " + formatNumber(settings_.timeLimit) +
+                                                                   " s reached during the roadmap search");
+                    case SearchOutcome::Status::MemoryLimit:
+                        return finish(RouterStatus::MemoryLimit,
+                                      "roadmap memory cap of " + megabytes(settings_.memoryLimit) + " reached after " +
+                                          std::to_string(roadmap_->slotCount() - 2) +
+                                          " nodes; increase grid_spacing or lower direction_resolution");
+                    case SearchOutcome::Status::Cancelled:
+                        return finish(RouterStatus::Cancelled, "cancelled during the roadmap search");
+                }
+                result_.route = roadmap_->buildRoute(outcome_.steps);
+                result_.cost = outcome_.cost;
+                std::uint64_t routeNodes = 0;
+                for (const RouteStep &step : outcome_.steps)
+                    routeNodes += step.kind == RouteStep::Kind::Edge ? 1 : 0;
+                stats().routeNodes = routeNodes + (routeNodes > 0 ? 1 : 0);
+                return finish(RouterStatus::Solved, "");
+            }
+
+            std::string noRouteMessage(bool excludedSomething) const
+            {
+                if (!settings_.completenessPass && excludedSomething)
+                    return "no route on the roadmap restricted by the R3 sweep (completeness pass disabled)";
+                std::string message = "no route at this resolution (grid spacing " + formatNumber(settings_.gridSpacing) +
+                                      " mm, N_D " + std::to_string(settings_.directionResolution) +
+                                      "): the reachable roadmap is exhausted";
+                if (settings_.sweep && !std::isfinite(sweep_->optimum))
+                    message += "; the R3 sweep found the goal unreachable from the start";
+                return message;
+            }
+
+            const RoutingEnvironment &environment_;
+            const RouteRequest &request_;
+            const RoutingSettings &settings_;
+            std::unique_ptr<Roadmap> &roadmap_;
+            std::unique_ptr<SweepResult> &sweep_;
+            const std::atomic<bool> *cancel_;
+            const RouterProgressCallback &progress_;
+            const Clock::time_point started_;
+            const Clock::time_point deadline_;
+            RouterResult result_;
+            SearchOutcome outcome_;
+        };
     }  // namespace
 
     NominalRouter::NominalRouter(RoutingEnvironment environment, RouteRequest request, RoutingSettings settings)
@@ -62,166 +300,6 @@ namespace flexroute
 
     RouterResult NominalRouter::solve(const std::atomic<bool> *cancel, const RouterProgressCallback &progress)
     {
-        RouterResult result;
-        RouterStats &stats = result.stats;
-        const Clock::time_point started = Clock::now();
-        const Clock::time_point deadline =
-            started + std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings_.timeLimit));
-        const auto finish = [&](RouterStatus status, std::string message) {
-            result.status = status;
-            result.message = std::move(message);
-            stats.totalTime = seconds(started, Clock::now());
-            if (roadmap_)
-            {
-                stats.edgesChecked = roadmap_->edgesChecked();
-                stats.roadmapNodes = roadmap_->slotCount() - 2;
-                stats.roadmapBytes = roadmap_->memoryBytes();
-            }
-            report(progress, "done", stats.heapExtractions, stats.exclusionFactor, started);
-            return result;
-        };
-
-        // 1. Preparation.
-        report(progress, "prepare", 0, 0.0, started);
-        roadmap_ = std::make_unique<Roadmap>(environment_, request_, settings_);
-        sweep_.reset();
-        roadmap_->connectPorts();
-        stats.prepareTime = seconds(started, Clock::now());
-        if (roadmap_->startConnections().empty() && !roadmap_->directConnection())
-            return finish(RouterStatus::NoRoute, "the start port cannot be joined to any roadmap node inside the "
-                                                 "bounds (no steerable connection)");
-        if (roadmap_->goalConnections().empty() && !roadmap_->directConnection())
-            return finish(RouterStatus::NoRoute, "the goal port cannot be joined to any roadmap node inside the "
-                                                 "bounds (no steerable connection)");
-
-        // 2. The R³ sweep.
-        const bool useSweep = settings_.sweep || needsFields(settings_.strategy);
-        if (useSweep)
-        {
-            const std::size_t estimate = Sweep::memoryEstimate(roadmap_->grid());
-            if (estimate > settings_.memoryLimit)
-                return finish(RouterStatus::MemoryLimit,
-                              "the R3 sweep over " + std::to_string(roadmap_->grid().pointCount()) +
-                                  " grid points needs about " + megabytes(estimate) + ", above the memory cap of " +
-                                  megabytes(settings_.memoryLimit) + "; increase grid_spacing");
-            report(progress, "sweep", 0, 0.0, started);
-            const Clock::time_point sweepStart = Clock::now();
-            Sweep sweep(roadmap_->grid(), roadmap_->environment(), roadmap_->cost());
-            sweep_ = std::make_unique<SweepResult>(sweep.run(request_.start.position, request_.goal.position, deadline,
-                                                             cancel, settings_.threads));
-            stats.sweepTime = seconds(sweepStart, Clock::now());
-            stats.sweepEdgesChecked = sweep_->edgesChecked;
-            stats.sweepOptimum = sweep_->optimum;
-            if (sweep_->status == SweepResult::Status::Cancelled)
-                return finish(RouterStatus::Cancelled, "cancelled during the R3 sweep");
-            if (sweep_->status == SweepResult::Status::TimeLimit)
-                return finish(RouterStatus::TimeLimit, "time limit of " + formatNumber(settings_.timeLimit) +
-                                                           " s reached during the R3 sweep");
-        }
-
-        // 3. Algorithm 1's searches.
-        SearchControl control;
-        control.deadline = deadline;
-        control.cancel = cancel;
-        control.memoryLimit = settings_.memoryLimit;
-        control.progress = progress;
-        control.started = started;
-        const Clock::time_point searchStart = Clock::now();
-        SearchOutcome outcome;
-        const auto runSearch = [&](SearchStrategy strategy, double threshold, double mu) {
-            SearchSpec spec;
-            spec.strategy = strategy;
-            spec.sweep = sweep_.get();
-            spec.threshold = threshold;
-            spec.lazyEdgeTests = settings_.lazyEdgeTests;
-            control.exclusionFactor = mu;
-            RoadmapSearch search(*roadmap_, spec);
-            outcome = search.run(control);
-            ++stats.searches;
-            stats.heapExtractions += outcome.extractions;
-            stats.collidingExtractions += outcome.collidingExtractions;
-            stats.heapSize = outcome.heapSize;
-            stats.nodesTouched += outcome.nodesTouched;
-            stats.exclusionFactor = mu;
-            return outcome.status;
-        };
-        bool excludedSomething = false;
-        if (settings_.sweep && std::isfinite(sweep_->optimum))
-        {
-            for (double mu = settings_.exclusionStart;; mu += settings_.exclusionStep)
-            {
-                report(progress, "search", stats.heapExtractions, mu, started);
-                const SearchOutcome::Status status = runSearch(settings_.strategy, (1.0 + mu) * sweep_->optimum, mu);
-                excludedSomething = outcome.excludedInfinite > 0;
-                // The sweep's costs have no w_N (its grid steps are straight): compare the route's
-                // cost without the w_N of its bends.
-                const double comparable =
-                    status == SearchOutcome::Status::Found
-                        ? outcome.cost - settings_.weights.segments *
-                                             static_cast<double>(roadmap_->buildRoute(outcome.steps).bendCount())
-                        : 0.0;
-                if (status == SearchOutcome::Status::Found && settings_.exclusionRefinement &&
-                    outcome.excludedFinite > 0 && comparable > (1.0 + mu) * sweep_->optimum)
-                {
-                    // The route found costs more than the exclusion budget, so the budget was binding:
-                    // search once more with room for every route up to kRefinementSlack times as dear.
-                    const SearchOutcome first = outcome;
-                    const double refined = kRefinementSlack * comparable / sweep_->optimum - 1.0;
-                    runSearch(settings_.strategy, (1.0 + refined) * sweep_->optimum, refined);
-                    if (outcome.status != SearchOutcome::Status::Found || outcome.cost > first.cost)
-                    {
-                        outcome = first;
-                        stats.exclusionFactor = mu;
-                    }
-                }
-                if (status != SearchOutcome::Status::Exhausted || outcome.excludedFinite == 0)
-                    break;
-            }
-        }
-        else if (useSweep && !std::isfinite(sweep_->optimum) && settings_.completenessPass)
-            excludedSomething = true;  // p_G unreachable on G_p: go straight to the bidirectional pass
-        else if (settings_.sweep)
-            excludedSomething = true;  // completeness pass disabled: nothing to search on an empty V_μ
-        else
-            runSearch(settings_.strategy, kInfinity, 0.0);
-
-        if (outcome.status == SearchOutcome::Status::Exhausted && excludedSomething && settings_.completenessPass)
-            runSearch(SearchStrategy::BiDijkstra, kInfinity, 0.0);
-        stats.searchTime = seconds(searchStart, Clock::now());
-
-        switch (outcome.status)
-        {
-            case SearchOutcome::Status::Found:
-                break;
-            case SearchOutcome::Status::Exhausted:
-            {
-                std::string message = "no route at this resolution (grid spacing " +
-                                      formatNumber(settings_.gridSpacing) + " mm, N_D " +
-                                      std::to_string(settings_.directionResolution) + "): the reachable roadmap is exhausted";
-                if (settings_.sweep && !std::isfinite(sweep_->optimum))
-                    message += "; the R3 sweep found the goal unreachable from the start";
-                if (!settings_.completenessPass && excludedSomething)
-                    message = "no route on the roadmap restricted by the R3 sweep (completeness pass disabled)";
-                return finish(RouterStatus::NoRoute, message);
-            }
-            case SearchOutcome::Status::TimeLimit:
-                return finish(RouterStatus::TimeLimit, "time limit of " + formatNumber(settings_.timeLimit) +
-                                                           " s reached during the roadmap search");
-            case SearchOutcome::Status::MemoryLimit:
-                return finish(RouterStatus::MemoryLimit,
-                              "roadmap memory cap of " + megabytes(settings_.memoryLimit) + " reached after " +
-                                  std::to_string(roadmap_->slotCount() - 2) +
-                                  " nodes; increase grid_spacing or lower direction_resolution");
-            case SearchOutcome::Status::Cancelled:
-                return finish(RouterStatus::Cancelled, "cancelled during the roadmap search");
-        }
-
-        result.route = roadmap_->buildRoute(outcome.steps);
-        result.cost = outcome.cost;
-        std::uint64_t routeNodes = 0;
-        for (const RouteStep &step : outcome.steps)
-            routeNodes += step.kind == RouteStep::Kind::Edge ? 1 : 0;
-        stats.routeNodes = routeNodes + (routeNodes > 0 ? 1 : 0);
-        return finish(RouterStatus::Solved, "");
+        return Solve(environment_, request_, settings_, roadmap_, sweep_, cancel, progress).run();
     }
 }  // namespace flexroute

@@ -9,49 +9,42 @@
 
 namespace flexroute
 {
-    namespace
+    bool isBidirectional(SearchStrategy strategy)
     {
-        constexpr std::int32_t kNoVia = -1;
-        constexpr std::int32_t kDirect = std::numeric_limits<std::int32_t>::min();
+        return strategy == SearchStrategy::BiDijkstra || strategy == SearchStrategy::BiAStar;
+    }
 
-        bool isBidirectional(SearchStrategy strategy)
+    SearchHeuristic heuristicOf(SearchStrategy strategy)
+    {
+        switch (strategy)
         {
-            return strategy == SearchStrategy::BiDijkstra || strategy == SearchStrategy::BiAStar;
+            case SearchStrategy::AStarEuclid:
+                return SearchHeuristic::Euclidean;
+            case SearchStrategy::AStarSweep:
+            case SearchStrategy::BiAStar:
+                return SearchHeuristic::SweepField;
+            case SearchStrategy::Dijkstra:
+            case SearchStrategy::BiDijkstra:
+                break;
         }
-
-        int heuristicKind(SearchStrategy strategy)
-        {
-            switch (strategy)
-            {
-                case SearchStrategy::AStarEuclid:
-                    return 1;
-                case SearchStrategy::AStarSweep:
-                case SearchStrategy::BiAStar:
-                    return 2;
-                default:
-                    return 0;
-            }
-        }
-
-        std::int32_t portVia(int index) { return -(index + 2); }
-        int portIndex(std::int32_t via) { return -(via + 2); }
-    }  // namespace
+        return SearchHeuristic::None;
+    }
 
     RoadmapSearch::RoadmapSearch(Roadmap &roadmap, const SearchSpec &spec)
       : roadmap_(roadmap), spec_(spec), startPosition_(roadmap.start().position), goalPosition_(roadmap.goal().position),
         lazy_(spec.lazyEdgeTests && !isBidirectional(spec.strategy))
     {
-        if (!spec.sweep && (heuristicKind(spec.strategy) == 2 || std::isfinite(spec.threshold)))
+        if (!spec.sweep && (heuristicOf(spec.strategy) == SearchHeuristic::SweepField || std::isfinite(spec.threshold)))
             throw InvalidArgument(std::string("search strategy ") + toString(spec.strategy) +
                                   " with these options needs the R3 sweep fields");
     }
 
-    void RoadmapSearch::prepare(Side &side, bool forward, int heuristic, std::uint32_t source)
+    void RoadmapSearch::prepare(Side &side, bool forward, SearchHeuristic heuristic, std::uint32_t source)
     {
         const std::size_t n = roadmap_.slotCount();
         side.g.assign(n, kInfinity);
         side.parent.assign(n, 0);
-        side.via.assign(n, kNoVia);
+        side.via.assign(n, Via::none());
         side.closed.assign(n, 0);
         side.testOnRelax.assign(n, 0);
         side.heap.clear();
@@ -69,17 +62,17 @@ namespace flexroute
         const std::size_t size = std::max(n, side.g.size() + side.g.size() / 2);
         side.g.resize(size, kInfinity);
         side.parent.resize(size, 0);
-        side.via.resize(size, kNoVia);
+        side.via.resize(size, Via::none());
         side.closed.resize(size, 0);
         side.testOnRelax.resize(size, 0);
     }
 
     double RoadmapSearch::heuristic(const Side &side, std::uint32_t slot) const
     {
-        if (side.heuristic == 0 || slot < 2)
+        if (side.heuristic == SearchHeuristic::None || slot < 2)
             return 0.0;
         const std::int64_t point = roadmap_.pointOf(roadmap_.nodeOfSlot(slot));
-        if (side.heuristic == 2)
+        if (side.heuristic == SearchHeuristic::SweepField)
         {
             const double field = side.forward ? spec_.sweep->fromGoal[point] : spec_.sweep->fromStart[point];
             if (std::isfinite(field))
@@ -103,8 +96,8 @@ namespace flexroute
         return true;
     }
 
-    void RoadmapSearch::relax(Side &side, Side *other, std::uint32_t from, std::uint32_t to, double cost,
-                              std::int32_t via, SearchOutcome &outcome)
+    void RoadmapSearch::relax(Side &side, Side *other, std::uint32_t from, std::uint32_t to, double cost, Via via,
+                              SearchOutcome &outcome)
     {
         if (side.closed[to])
             return;
@@ -139,10 +132,10 @@ namespace flexroute
                 grow(side);
                 if (other)
                     grow(*other);
-                relax(side, other, u, s, connections[i].cost, portVia(static_cast<int>(i)), outcome);
+                relax(side, other, u, s, connections[i].cost, Via::port(static_cast<int>(i)), outcome);
             }
             if (roadmap_.directConnection())
-                relax(side, other, u, Roadmap::kGoalSlot, roadmap_.directConnection()->cost, kDirect, outcome);
+                relax(side, other, u, Roadmap::kGoalSlot, roadmap_.directConnection()->cost, Via::direct(), outcome);
             return;
         }
         if (u == Roadmap::kGoalSlot)
@@ -177,12 +170,12 @@ namespace flexroute
                 if (other)
                     grow(*other);
             }
-            relax(side, other, u, v, cost, ki, outcome);
+            relax(side, other, u, v, cost, Via::edge(ki), outcome);
         }
         const int j = roadmap_.goalConnectionIndex(node);
         if (j >= 0 && roadmap_.goalConnectionFree(j))
             relax(side, other, u, Roadmap::kGoalSlot, roadmap_.goalConnections()[static_cast<std::size_t>(j)].cost,
-                  portVia(j), outcome);
+                  Via::port(j), outcome);
     }
 
     void RoadmapSearch::expandBackward(Side &side, Side *other, std::uint32_t u, SearchOutcome &outcome)
@@ -198,10 +191,10 @@ namespace flexroute
                 const std::uint32_t s = roadmap_.slot(connections[j].node);
                 grow(side);
                 grow(*other);
-                relax(side, other, u, s, connections[j].cost, portVia(static_cast<int>(j)), outcome);
+                relax(side, other, u, s, connections[j].cost, Via::port(static_cast<int>(j)), outcome);
             }
             if (roadmap_.directConnection())
-                relax(side, other, u, Roadmap::kStartSlot, roadmap_.directConnection()->cost, kDirect, outcome);
+                relax(side, other, u, Roadmap::kStartSlot, roadmap_.directConnection()->cost, Via::direct(), outcome);
             return;
         }
         if (u == Roadmap::kStartSlot)
@@ -233,23 +226,23 @@ namespace flexroute
             const double cost = roadmap_.edgeCost(v, ref.index);
             if (cost == kInfinity)
                 continue;
-            relax(side, other, u, v, cost, ref.index, outcome);
+            relax(side, other, u, v, cost, Via::edge(ref.index), outcome);
         }
         const int i = roadmap_.startConnectionIndex(node);
         if (i >= 0 && roadmap_.startConnectionFree(i))
             relax(side, other, u, Roadmap::kStartSlot, roadmap_.startConnections()[static_cast<std::size_t>(i)].cost,
-                  portVia(i), outcome);
+                  Via::port(i), outcome);
     }
 
     bool RoadmapSearch::parentStepHolds(const Side &side, std::uint32_t u)
     {
         if (u < 2)
             return true;  // goal connections are tested before they are relaxed, the direct one is free
-        const std::int32_t via = side.via[u];
-        if (via >= 0)
-            return roadmap_.edgeFree(side.parent[u], via);
-        if (via <= -2)
-            return roadmap_.startConnectionFree(portIndex(via));
+        const Via via = side.via[u];
+        if (via.isEdge())
+            return roadmap_.edgeFree(side.parent[u], via.edgeIndex());
+        if (via.isPort())
+            return roadmap_.startConnectionFree(via.portIndex());
         return true;
     }
 
@@ -260,13 +253,13 @@ namespace flexroute
         // is free, testing them in order of cost. From now on u's incoming edges are tested when
         // relaxed, so a node that collides with every step is extracted at most once in vain.
         side.g[u] = kInfinity;
-        side.via[u] = kNoVia;
+        side.via[u] = Via::none();
         side.testOnRelax[u] = 1;
         struct Offer
         {
             double cost;
             std::uint32_t from;
-            std::int32_t via;
+            Via via;
         };
         std::vector<Offer> offers;
         const std::uint64_t node = roadmap_.nodeOfSlot(u);
@@ -283,11 +276,12 @@ namespace flexroute
                 continue;
             const double cost = side.g[v] + roadmap_.untestedEdgeCost(v, ref.index);
             if (cost < kInfinity)
-                offers.push_back({cost, v, ref.index});
+                offers.push_back({cost, v, Via::edge(ref.index)});
         }
         const int i = roadmap_.startConnectionIndex(node);
         if (i >= 0)
-            offers.push_back({roadmap_.startConnections()[static_cast<std::size_t>(i)].cost, Roadmap::kStartSlot, portVia(i)});
+            offers.push_back(
+                {roadmap_.startConnections()[static_cast<std::size_t>(i)].cost, Roadmap::kStartSlot, Via::port(i)});
         std::stable_sort(offers.begin(), offers.end(), [](const Offer &a, const Offer &b) { return a.cost < b.cost; });
         for (const Offer &offer : offers)
         {
@@ -300,7 +294,7 @@ namespace flexroute
                 return;
             }
         }
-        side.via[u] = kNoVia;
+        side.via[u] = Via::none();
     }
 
     std::vector<RouteStep> RoadmapSearch::forwardSteps(const Side &side, std::uint32_t to) const
@@ -308,20 +302,20 @@ namespace flexroute
         std::vector<RouteStep> steps;
         for (std::uint32_t v = to; v != Roadmap::kStartSlot; v = side.parent[v])
         {
-            const std::int32_t via = side.via[v];
+            const Via via = side.via[v];
             const std::uint32_t p = side.parent[v];
             RouteStep step;
-            if (via == kDirect)
+            if (via.isDirect())
                 step.kind = RouteStep::Kind::Direct;
-            else if (via <= -2)
+            else if (via.isPort())
             {
                 step.kind = v == Roadmap::kGoalSlot ? RouteStep::Kind::GoalPort : RouteStep::Kind::StartPort;
-                step.index = portIndex(via);
+                step.index = via.portIndex();
             }
             else
             {
                 step.kind = RouteStep::Kind::Edge;
-                step.index = via;
+                step.index = via.edgeIndex();
                 step.node = roadmap_.nodeOfSlot(p);
             }
             steps.push_back(step);
@@ -335,20 +329,20 @@ namespace flexroute
         std::vector<RouteStep> steps;
         for (std::uint32_t v = from; v != Roadmap::kGoalSlot; v = side.parent[v])
         {
-            const std::int32_t via = side.via[v];
+            const Via via = side.via[v];
             const std::uint32_t s = side.parent[v];
             RouteStep step;
-            if (via == kDirect)
+            if (via.isDirect())
                 step.kind = RouteStep::Kind::Direct;
-            else if (via <= -2)
+            else if (via.isPort())
             {
                 step.kind = s == Roadmap::kGoalSlot ? RouteStep::Kind::GoalPort : RouteStep::Kind::StartPort;
-                step.index = portIndex(via);
+                step.index = via.portIndex();
             }
             else
             {
                 step.kind = RouteStep::Kind::Edge;
-                step.index = via;
+                step.index = via.edgeIndex();
                 step.node = roadmap_.nodeOfSlot(v);
             }
             steps.push_back(step);
@@ -358,7 +352,7 @@ namespace flexroute
 
     std::size_t RoadmapSearch::memoryBytes(const Side &side) const
     {
-        return side.g.capacity() * (sizeof(double) + sizeof(std::uint32_t) + sizeof(std::int32_t) + 2) +
+        return side.g.capacity() * (sizeof(double) + sizeof(std::uint32_t) + sizeof(Via) + 2) +
                side.heap.memoryBytes();
     }
 
@@ -368,7 +362,7 @@ namespace flexroute
         best_ = kInfinity;
         meeting_ = 0;
         const bool bidirectional = isBidirectional(spec_.strategy);
-        const int kind = heuristicKind(spec_.strategy);
+        const SearchHeuristic kind = heuristicOf(spec_.strategy);
         if (bidirectional)
             roadmap_.validateConnections();  // meeting costs must never rest on an untested connection
         Side forward;

@@ -16,17 +16,20 @@ namespace flexroute
     /** \brief The NominalRouter of Hermansson et al. (2016), Algorithm 1: a resolution-complete search
         of the routing roadmap over R³×S² for the cheapest route (Eq. 12) between two ports.
 
+        solve() runs these steps (each a function of its own in NominalRouter.cpp):
         1. Preparation: the spatial and directional grids, the stencil E_0 and the exact port
            connections (Roadmap).
         2. The R³ sweep (Sweep) when the exclusion is on or the strategy's heuristic needs π_S / π_G.
-        3. With the exclusion: searches on V_μ (Eq. 13) for μ = exclusionStart, +exclusionStep, ...
-           until a route is found or a search excluded no node with finite π_SG. Without it: one
-           search on the whole roadmap. With exclusionRefinement, a route dearer than the budget
-           (1 + μ)·π* triggers one more search with the budget 1.1·(its cost).
-        4. If that found nothing and completenessPass is on, one bidirectional Dijkstra on the whole
-           roadmap, which stops when either side is exhausted; "no route" is then definite for this
-           roadmap (its reachable part from one port holds no connection to the other). A sealed
-           goal answers fast because the goal side runs dry after a few nodes.
+        3. With the exclusion, the μ loop of Algorithm 1: searches on V_μ (Eq. 13) for
+           μ = exclusionStart, +exclusionStep, ... until a route is found or a search excluded no
+           node with finite π_SG. Without it: one search on the whole roadmap. With
+           exclusionRefinement, a route dearer than the budget (1 + μ)·π* triggers one more search
+           with the budget 1.1·(its cost) (the exclusion refinement).
+        4. If that found nothing and completenessPass is on, the completeness pass: one
+           bidirectional Dijkstra on the whole roadmap, which stops when either side is exhausted;
+           "no route" is then definite for this roadmap (its reachable part from one port holds no
+           connection to the other). A sealed goal answers fast because the goal side runs dry
+           after a few nodes.
 
         The router never prints; progress goes to the callback. The roadmap (and its validity cache)
         is kept after solve for inspection (GridRouter's planner data); each solve builds a fresh one. */

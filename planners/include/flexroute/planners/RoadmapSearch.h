@@ -11,10 +11,25 @@
 #include "flexroute/planners/Roadmap.h"
 #include "flexroute/planners/RouterResult.h"
 #include "flexroute/planners/Sweep.h"
-#include "flexroute/scenarios/Scenario.h"
+#include "flexroute/scenarios/RoutingSettings.h"
 
 namespace flexroute
 {
+    /** \brief The heuristic of a search's keys (g + h). */
+    enum class SearchHeuristic
+    {
+        None,        ///< Dijkstra: h = 0
+        Euclidean,   ///< h = w_L·|p − p_target|, admissible
+        SweepField   ///< h = π_G (forward) or π_S (backward) of the R³ sweep, Euclidean where it is +inf
+    };
+
+    /** \brief The heuristic a strategy of §3.5 uses: Euclidean for AStarEuclid, the sweep's field for
+        AStarSweep and BiAStar, none for the Dijkstras. */
+    SearchHeuristic heuristicOf(SearchStrategy strategy);
+
+    /** \brief Whether the strategy searches from both ports (BiDijkstra, BiAStar). */
+    bool isBidirectional(SearchStrategy strategy);
+
     /** \brief What to search: a strategy of §3.5 and, optionally, the sweep's fields for the π
         heuristics and for the exclusion of Eq. 13. */
     struct SearchSpec
@@ -99,23 +114,50 @@ namespace flexroute
         SearchOutcome run(const SearchControl &control);
 
     private:
+        /** How a node was reached from its parent: a stencil edge, a port connection (of the port
+            on the node's side of the path) or the direct start–goal connection. Four bytes, one per
+            node and side. */
+        class Via
+        {
+        public:
+            static Via none() { return Via(kNone); }
+            static Via edge(int stencilEdge) { return Via(stencilEdge); }
+            static Via port(int connection) { return Via(-(connection + 2)); }
+            static Via direct() { return Via(kDirect); }
+
+            bool isEdge() const { return code_ >= 0; }
+            bool isPort() const { return code_ <= -2 && code_ != kDirect; }
+            bool isDirect() const { return code_ == kDirect; }
+            /** \brief The stencil edge (isEdge()). */
+            int edgeIndex() const { return code_; }
+            /** \brief The port connection (isPort()). */
+            int portIndex() const { return -(code_ + 2); }
+
+        private:
+            static constexpr std::int32_t kNone = -1;
+            static constexpr std::int32_t kDirect = std::numeric_limits<std::int32_t>::min();
+            explicit Via(std::int32_t code) : code_(code) {}
+            std::int32_t code_;  // >= 0 stencil edge, -1 none, <= -2 port connection -(code + 2), kDirect
+        };
+        static_assert(sizeof(Via) == sizeof(std::int32_t), "Side::via holds one Via per node");
+
         struct Side
         {
             std::vector<double> g;
             std::vector<std::uint32_t> parent;
-            std::vector<std::int32_t> via;  // >= 0: stencil edge; <= -2: port connection -(i+2); kDirect
+            std::vector<Via> via;
             std::vector<std::uint8_t> closed;
             std::vector<std::uint8_t> testOnRelax;  // lazy searches: a step into it collided once
             IndexedHeap heap;
             bool forward{true};
-            int heuristic{0};  // 0 none, 1 Euclidean, 2 sweep field
+            SearchHeuristic heuristic{SearchHeuristic::None};
         };
 
-        void prepare(Side &side, bool forward, int heuristic, std::uint32_t source);
+        void prepare(Side &side, bool forward, SearchHeuristic heuristic, std::uint32_t source);
         void grow(Side &side);
         double heuristic(const Side &side, std::uint32_t slot) const;
         bool excluded(std::int64_t point, SearchOutcome &outcome) const;
-        void relax(Side &side, Side *other, std::uint32_t from, std::uint32_t to, double cost, std::int32_t via,
+        void relax(Side &side, Side *other, std::uint32_t from, std::uint32_t to, double cost, Via via,
                    SearchOutcome &outcome);
         void expandForward(Side &side, Side *other, std::uint32_t u, SearchOutcome &outcome);
         void expandBackward(Side &side, Side *other, std::uint32_t u, SearchOutcome &outcome);
