@@ -12,6 +12,7 @@
 #include "JsonAccess.h"
 #include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
+#include "flexroute/planners/RoutingCost.h"
 #include "flexroute/result/Centreline.h"
 
 namespace flexroute
@@ -465,7 +466,7 @@ namespace flexroute
                 if (nominal.contains("bends"))
                     checkFigure(nominal, "nominal", "bends", report_.arcCount, 0.0);
                 checkMinClearance(nominal);
-                checkCostBound(nominal);
+                checkCost(nominal);
             }
 
             /** min_clearance lies between the dense minimum (minus the Lipschitz slack of the dense
@@ -495,21 +496,57 @@ namespace flexroute
                 return std::min(gap, kMaxSampleGap);
             }
 
-            void checkCostBound(const nlohmann::json &nominal)
+            /** nominal.cost against Eq. 12 recomputed from the segments alone (RoutingCost), with the
+                weights the route was made with (refined.weights when the feedback loop ran, else the
+                scenario's): w_L·length + w_N·bends, plus w_φ·A·∫φ ds when w_φ > 0 (φ =
+                World::clearanceCost, Simpson on each piece at a step of at most an eighth of the
+                distance field's cell). The router integrated on its construction segments at its
+                own step h_r (routing clearance step, h/4 by default), and route.json merges their
+                straight runs, so the two integrals differ by the quadrature errors: each is within
+                h²/6·V(φ') of the exact one (SimpsonRule::errorBound; V(φ') = the total variation of
+                dφ/ds along the route, estimated from the verifier's nodes and doubled for what they
+                miss). The cost may differ from the recomputed one by w_φ·A times those two bounds
+                plus the figure tolerance; without the clearance term it must equal it. */
+            void checkCost(const nlohmann::json &nominal)
             {
                 if (!nominal.contains("cost") || !nominal["cost"].is_number())
                     return;
                 const double cost = nominal["cost"].get<double>();
-                // Eq. 12 with N = the number of bends (docs/router.md): w_L·length + w_N·bends plus a
-                // clearance term >= 0.
-                const RoutingWeights &w = scenario_.routing.weights;
-                const double bound = w.length * report_.length + w.segments * static_cast<double>(report_.arcCount);
-                if (cost < bound - tol_.figure * std::max(1.0, bound))
-                    out_.fail("figures", "nominal.cost", cost, bound,
-                              "reported " + general(cost) + " < w_L * length + w_N * bends = " + general(bound) +
-                                  " (Eq. 12 lower bound)");
-                out_.note("nominal.cost: only the lower bound w_L * length + w_N * bends was checked (the clearance "
-                          "term uses the router's distance field)");
+                RoutingWeights weights = scenario_.routing.weights;
+                if (route_.contains("refined") && route_["refined"].is_object() && route_["refined"].contains("weights"))
+                {
+                    const nlohmann::json &revised = route_["refined"]["weights"];
+                    weights.length = detail::numberAt(revised, "length", "refined.weights");
+                    weights.clearance = detail::numberAt(revised, "clearance", "refined.weights");
+                    weights.segments = detail::numberAt(revised, "segments", "refined.weights");
+                }
+                const double cell = world_.fieldCellSize();
+                const double step = cell > 0.0 ? std::min(tol_.sampleStep, cell / 8.0) : tol_.sampleStep;
+                const RoutingCost eq12(weights, scenario_.component.radius, step,
+                                       [this](const Eigen::Vector3d &p) { return world_.clearanceCost(p); });
+                RoutingCost::PieceQuadrature clearance;
+                double tolerance = tol_.figure * std::max(1.0, std::abs(cost));
+                double quadrature = 0.0;
+                if (eq12.hasClearanceTerm())
+                {
+                    clearance = eq12.clearanceAlong(chain_.pieces);
+                    const double variation = 2.0 * clearance.slopeVariation;
+                    quadrature = eq12.clearanceTerm(SimpsonRule::errorBound(scenario_.routing.quadratureStep(), variation) +
+                                                    SimpsonRule::errorBound(step, variation));
+                    tolerance += quadrature;
+                }
+                const double recomputed = eq12.cost(report_.length, report_.arcCount, clearance.integral);
+                const std::string terms =
+                    eq12.hasClearanceTerm() ? "w_L * length + w_N * bends + w_phi * A * int phi ds" : "w_L * length + w_N * bends";
+                if (!(std::abs(cost - recomputed) <= tolerance))
+                    out_.fail("figures", "nominal.cost", cost, recomputed,
+                              "reported " + general(cost) + ", Eq. 12 recomputed " + general(recomputed) + " = " + terms +
+                                  " (tolerance " + general(tolerance) + ")");
+                if (eq12.hasClearanceTerm())
+                    out_.note("nominal.cost: clearance term w_phi * A * int phi ds = " +
+                              general(eq12.clearanceTerm(clearance.integral)) +
+                              " recomputed with the world's clearance cost; allowed quadrature difference " +
+                              general(quadrature));
             }
 
             void checkSamples()
