@@ -935,4 +935,16 @@ namespace flexroute
         text.resize(static_cast<std::size_t>(stream.gcount()));
         return parseScenario(text, path, file.parent_path().string());
     }
+
+    void validateRoutingSettings(const Scenario &scenario)
+    {
+        try
+        {
+            scenario.routing.validate();
+        }
+        catch (const RoutingSettingError &error)
+        {
+            throw ScenarioError(scenario.sourceFile, "routing." + error.key(), error.problem());
+        }
+    }
 }  // namespace flexroute

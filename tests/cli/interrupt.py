@@ -10,7 +10,7 @@ CASE is one of
   sigterm             SIGTERM during Ipopt refinement (three-tori, 400 elements, ipopt), in the loop
   sigint-loop-route   SIGINT while the loop routes (three-tori at grid spacing 3, default mode)
   refine-time-limit   --refine-time-limit 0.5 on the 400-element refinement (about 8 s unlimited)
-  bad-options         invalid --threads / --refine-time-limit values
+  bad-options         invalid --threads / --refine-time-limit values and out-of-range routing overrides
 
 For a signal: the stage is read from the progress lines on stderr, the signal is sent a little
 later, and the test asserts exit status 130, an exit within MAX_LATENCY seconds of the signal
@@ -214,7 +214,11 @@ def case_bad_options(flexroute, workdir):
              (["--threads", "257"], "--threads"), (["--threads", "two"], "threads"),
              (["--threads", "1.5"], "threads"), (["--refine-time-limit", "0"], "--refine-time-limit"),
              (["--refine-time-limit", "-1"], "--refine-time-limit"),
-             (["--refine-time-limit", "nan"], "--refine-time-limit")]
+             (["--refine-time-limit", "nan"], "--refine-time-limit"),
+             # A routing override out of the router's range is named by its option, not the file's key.
+             (["--grid-spacing", "0"], "command line: --grid-spacing: must be finite and > 0"),
+             (["--direction-resolution", "17"], "command line: --direction-resolution: must be in [1, 16]"),
+             (["--weight-segments", "-1"], "command line: --weight-segments: must be finite and >= 0")]
     for options, named in cases:
         out_dir = os.path.join(workdir, "out")
         result = subprocess.run([flexroute, "route", THREE_TORI, "-o", out_dir, "--quiet"] + options,

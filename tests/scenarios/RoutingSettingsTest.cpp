@@ -8,6 +8,8 @@
 
 #include "flexroute/common/Constants.h"
 #include "flexroute/scenarios/RoutingSettings.h"
+#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/scenarios/ScenarioReader.h"
 
 using namespace flexroute;
 
@@ -114,4 +116,33 @@ TEST(SearchStrategy, NamesRoundTrip)
         EXPECT_EQ(parseSearchStrategy(toString(s)), s) << toString(s);
     EXPECT_EQ(parseSearchStrategy("astar"), std::nullopt);
     EXPECT_EQ(searchStrategyNames(","), "dijkstra,bidijkstra,astar-euclid,astar-sweep,bi-astar");
+}
+
+TEST(RoutingSettings, ScenarioCheckNamesTheFileAndTheKeyPath)
+{
+    // The reader accepts direction_resolution 17 (an integer >= 1, as the format says); the router's
+    // range is [1, 16], and validateRoutingSettings reports it like any other scenario error.
+    const std::string text = R"(format: flexroute-scenario/1
+name: resolution
+component: {radius: 5, min_bend_radius: 40, min_straight_length: 10}
+start: {position: [0, 0, 0], direction: [1, 0, 0]}
+goal: {position: [400, 0, 0], direction: [1, 0, 0]}
+routing: {direction_resolution: 17}
+)";
+    const Scenario scenario = parseScenario(text, "resolution.yaml", "");
+    EXPECT_EQ(scenario.routing.directionResolution, 17);
+    try
+    {
+        validateRoutingSettings(scenario);
+        FAIL() << "direction_resolution 17 accepted";
+    }
+    catch (const ScenarioError &error)
+    {
+        EXPECT_EQ(error.file(), "resolution.yaml");
+        EXPECT_EQ(error.keyPath(), "routing.direction_resolution");
+        EXPECT_EQ(std::string(error.what()), "resolution.yaml: routing.direction_resolution: must be in [1, 16], got 17");
+    }
+    Scenario fine = scenario;
+    fine.routing.directionResolution = 16;
+    EXPECT_NO_THROW(validateRoutingSettings(fine));
 }

@@ -94,22 +94,22 @@ namespace flexroute::cli
 
         /** The router's own range checks, reported like every other scenario error: a setting the
             command line gave by its option, one from the file by its key path (file, key, problem). */
-        void validateRoutingSettings(const po::variables_map &variables, const Scenario &scenario)
+        void checkRoutingSettings(const po::variables_map &variables, const Scenario &scenario)
         {
             try
             {
-                scenario.routing.validate();
+                validateRoutingSettings(scenario);
                 RouteRequest::fromScenario(scenario).validate();
             }
-            catch (const RoutingSettingError &error)
+            catch (const ScenarioError &error)
             {
-                const std::string option = overrideOption(error.key());
-                if (variables.count(option))
-                    throw ScenarioError("command line", "--" + option, error.problem());
-                throw ScenarioError(scenario.sourceFile, "routing." + error.key(), error.problem());
-            }
-            catch (const ScenarioError &)
-            {
+                const std::string routing = "routing.";
+                if (error.keyPath().rfind(routing, 0) == 0)
+                {
+                    const std::string option = overrideOption(error.keyPath().substr(routing.size()));
+                    if (variables.count(option))
+                        throw ScenarioError("command line", "--" + option, error.problem());
+                }
                 throw;
             }
             catch (const InvalidArgument &error)
@@ -288,7 +288,7 @@ namespace flexroute::cli
             progress.stage("reading", path);
             scenario = readScenario(path);
             applyOverrides(*variables, scenario);
-            validateRoutingSettings(*variables, scenario);
+            checkRoutingSettings(*variables, scenario);
             WorldOptions worldOptions;
             worldOptions.threads = limits.threads;
             world = World::build(scenario, worldOptions,

@@ -1,4 +1,5 @@
-// flexroute validate SCENARIO: the scenario checks alone (file rules, meshes, ports against the world).
+// flexroute validate SCENARIO: the scenario checks alone (file rules, routing settings, meshes, ports
+// against the world).
 #include <cstdio>
 
 #include "Commands.h"
@@ -30,6 +31,7 @@ namespace flexroute::cli
         {
             progress.stage("reading", path);
             const Scenario scenario = readScenario(path);
+            validateRoutingSettings(scenario);
             const auto world = World::build(scenario, WorldOptions{},
                                             [&](const std::string &stage, double done) { progress.fraction(stage, done); });
             const Bounds &bounds = world->bounds();

@@ -35,6 +35,13 @@ namespace flexroute
         \throws ScenarioError as readScenario does. */
     Scenario parseScenario(const std::string &text, const std::string &fileNameForMessages,
                            const std::string &baseDirForMeshes);
+
+    /** \brief RoutingSettings::validate on Scenario::routing, reported as a scenario error. The reader
+        checks each `routing:` key against the file format; the router's ranges go further
+        (direction_resolution <= 16, and settings changed after reading), so commands call this
+        before routing. \throws ScenarioError "<file>: routing.<key>: <problem>", e.g.
+        "three-tori.yaml: routing.direction_resolution: must be in [1, 16], got 17". */
+    void validateRoutingSettings(const Scenario &scenario);
 }  // namespace flexroute
 
 #endif
