@@ -235,8 +235,8 @@ namespace flexroute
             RoutingSettings settings = scenario.routing;
             settings.weights = RoutingWeights{weights.length, weights.clearance, weights.segments};
             settings.threads = threads;
-            NominalRouter router(makeWorldEnvironment(worldRef, scenario.component), RouteRequest::fromScenario(scenario),
-                                 settings);
+            NominalRouter router(makeWorldEnvironment(worldRef, scenario.component),
+                                 RouteRequest::fromScenario(scenario), settings);
             return router.solve(cancel);
         }
     }  // namespace

@@ -273,8 +273,8 @@ namespace flexroute
             goalIndex_.emplace_back(goalConnections_[i].node, static_cast<int>(i));
         std::sort(startIndex_.begin(), startIndex_.end());
         std::sort(goalIndex_.begin(), goalIndex_.end());
-        startValidity_.assign(startConnections_.size(), 0);
-        goalValidity_.assign(goalConnections_.size(), 0);
+        startValidity_.assign(startConnections_.size(), ConnectionState::Untested);
+        goalValidity_.assign(goalConnections_.size(), ConnectionState::Untested);
         direct_.reset();
         const SteeredPath path = steering_.steer(request_.start, request_.goal);
         if (path.connected() && path.kind != SteeredPath::Kind::Identity)
@@ -293,26 +293,27 @@ namespace flexroute
         }
     }
 
-    bool Roadmap::startConnectionFree(int index)
+    bool Roadmap::testedConnectionFree(std::vector<ConnectionState> &states,
+                                       const std::vector<PortConnection> &connections, int index, bool isStart)
     {
-        std::uint8_t &state = startValidity_.at(static_cast<std::size_t>(index));
-        if (state == 0)
+        ConnectionState &state = states.at(static_cast<std::size_t>(index));
+        if (state == ConnectionState::Untested)
         {
             ++edgesChecked_;
-            state = connectionFree(startConnections_[static_cast<std::size_t>(index)].path, true) ? 1 : 2;
+            state = connectionFree(connections[static_cast<std::size_t>(index)].path, isStart) ? ConnectionState::Free
+                                                                                             : ConnectionState::Blocked;
         }
-        return state == 1;
+        return state == ConnectionState::Free;
+    }
+
+    bool Roadmap::startConnectionFree(int index)
+    {
+        return testedConnectionFree(startValidity_, startConnections_, index, true);
     }
 
     bool Roadmap::goalConnectionFree(int index)
     {
-        std::uint8_t &state = goalValidity_.at(static_cast<std::size_t>(index));
-        if (state == 0)
-        {
-            ++edgesChecked_;
-            state = connectionFree(goalConnections_[static_cast<std::size_t>(index)].path, false) ? 1 : 2;
-        }
-        return state == 1;
+        return testedConnectionFree(goalValidity_, goalConnections_, index, false);
     }
 
     void Roadmap::validateConnections()

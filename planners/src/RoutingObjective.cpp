@@ -11,7 +11,7 @@ namespace flexroute
 {
     namespace
     {
-        const RouteStateSpace *routeSpace(const ompl::base::SpaceInformationPtr &si)
+        const RouteStateSpace *objectiveSpace(const ompl::base::SpaceInformationPtr &si)
         {
             const auto *space = si ? dynamic_cast<const RouteStateSpace *>(si->getStateSpace().get()) : nullptr;
             if (space == nullptr)
@@ -21,7 +21,7 @@ namespace flexroute
     }  // namespace
 
     RoutingObjective::RoutingObjective(const ompl::base::SpaceInformationPtr &si, RoutingCost cost)
-      : ompl::base::OptimizationObjective(si), space_(routeSpace(si)), cost_(std::move(cost))
+      : ompl::base::OptimizationObjective(si), space_(objectiveSpace(si)), cost_(std::move(cost))
     {
         setCostToGoHeuristic([this](const ompl::base::State *state, const ompl::base::Goal *goal) {
             const auto *goalState = dynamic_cast<const ompl::base::GoalState *>(goal);

@@ -388,7 +388,8 @@ TEST(NominalRouter, SegmentPriorityHasNoMoreBendsThanLengthPriorityOnThreeTori)
     const auto route = [&](double segmentWeight) {
         RoutingSettings settings = scenario.routing;
         settings.weights = RoutingWeights{1.0, 0.0, segmentWeight};
-        NominalRouter router(makeWorldEnvironment(world, scenario.component), RouteRequest::fromScenario(scenario), settings);
+        NominalRouter router(makeWorldEnvironment(world, scenario.component), RouteRequest::fromScenario(scenario),
+                             settings);
         return router.solve();
     };
     const RouterResult length = route(0.0);
@@ -500,7 +501,8 @@ TEST(Roadmap, ClearanceIntegralIsExactForQuadraticFields)
     EXPECT_NEAR(roadmap.cost().segmentCost(line), 2.0 * 50.0 + 3.0 * area * expected, 1e-9);
     const ConstructionSegment bend = ConstructionSegment::bend({10, 5, 5}, {1, 0, 0}, {0, 1, 0}, 20.0, 3.0, 4.0);
     const double arc = 3.0 + 10.0 * 3.14159265358979323846 + 4.0;  // legs + r·π/2
-    EXPECT_NEAR(roadmap.cost().segmentCost(bend), 2.0 * arc + 3.0 * area * roadmap.cost().clearanceIntegral(bend) + 5.0, 1e-9);
+    EXPECT_NEAR(roadmap.cost().segmentCost(bend),
+                2.0 * arc + 3.0 * area * roadmap.cost().clearanceIntegral(bend) + 5.0, 1e-9);
 }
 
 TEST(Roadmap, StencilLowerBoundChargesTheSegmentWeightOnBendsOnly)
@@ -582,7 +584,8 @@ TEST(NominalRouter, BadInputThrows)
 {
     const Scene scene = test::freeScene();
     RoutingSettings settings = smallSettings(SearchStrategy::Dijkstra, false);
-    EXPECT_THROW(NominalRouter(scene.environment(), requestFor({Pose::make({500, 0, 0}, {1, 0, 0}), onGridPorts().goal}), settings)
+    EXPECT_THROW(NominalRouter(scene.environment(), requestFor({Pose::make({500, 0, 0}, {1, 0, 0}), onGridPorts().goal}),
+                               settings)
                      .solve(),
                  InvalidArgument);
     settings.gridSpacing = -1.0;

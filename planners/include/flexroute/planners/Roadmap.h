@@ -206,8 +206,16 @@ namespace flexroute
         std::vector<std::pair<std::uint64_t, int>> startIndex_;
         std::vector<std::pair<std::uint64_t, int>> goalIndex_;
         std::optional<PortConnection> direct_;
-        std::vector<std::uint8_t> startValidity_;  // 0 unknown, 1 free, 2 blocked
-        std::vector<std::uint8_t> goalValidity_;
+        enum class ConnectionState : std::uint8_t
+        {
+            Untested,
+            Free,
+            Blocked
+        };
+        bool testedConnectionFree(std::vector<ConnectionState> &states, const std::vector<PortConnection> &connections,
+                                  int index, bool isStart);
+        std::vector<ConnectionState> startValidity_;
+        std::vector<ConnectionState> goalValidity_;
     };
 }  // namespace flexroute
 
