@@ -27,9 +27,6 @@ namespace
         return s;
     }
 
-    /** The component of the synthetic scenes. */
-    constexpr double kTubeRadius = 3.0;
-    ManufacturingRules wallRules() { return ManufacturingRules(20.0, 4.0); }
 
     std::shared_ptr<RouteStateSpace> spaceFor(const Bounds &bounds, const ManufacturingRules &rules)
     {
@@ -72,11 +69,11 @@ TEST(GridRouter, SolvesInSimpleSetupThroughRepeatedSolveAndClear)
 {
     const test::Scene scene = test::wallScene();
     const RoutingSettings settings = wallSettings();
-    auto space = spaceFor(scene.bounds, wallRules());
+    auto space = spaceFor(scene.bounds, test::componentRules());
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker([](const ob::State *) { return true; });
     setPorts(ss, Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({150, 40, 40}, {1, 0, 0}));
-    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings, kTubeRadius);
+    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings, test::kTubeRadius);
     ss.setPlanner(planner);
     double firstLength = 0.0;
     for (int cycle = 0; cycle < 3; ++cycle)
@@ -113,9 +110,9 @@ TEST(GridRouter, ParametersAreDeclared)
 {
     const test::Scene scene = test::freeScene();
     const RoutingSettings settings = wallSettings();
-    auto space = spaceFor(scene.bounds, wallRules());
+    auto space = spaceFor(scene.bounds, test::componentRules());
     auto si = std::make_shared<ob::SpaceInformation>(space);
-    GridRouter planner(si, scene.environment(), settings, kTubeRadius);
+    GridRouter planner(si, scene.environment(), settings, test::kTubeRadius);
     for (const char *name : {"grid_spacing", "direction_resolution", "strategy", "sweep", "weight_length",
                              "weight_clearance", "weight_segments", "exclusion_start", "exclusion_step",
                              "lazy_edge_tests"})
@@ -134,19 +131,19 @@ TEST(GridRouter, ParametersAreDeclared)
     EXPECT_EQ(planner.settings().strategy, SearchStrategy::BiDijkstra);
 
     auto plain = std::make_shared<ob::SpaceInformation>(std::make_shared<PoseStateSpace>());
-    EXPECT_THROW(GridRouter(plain, scene.environment(), settings, kTubeRadius), InvalidArgument);
+    EXPECT_THROW(GridRouter(plain, scene.environment(), settings, test::kTubeRadius), InvalidArgument);
 }
 
 TEST(GridRouter, FallsBackOnTheStateValidityChecker)
 {
     const test::Scene scene = test::wallScene();
     const RoutingSettings settings = wallSettings();
-    auto space = spaceFor(scene.bounds, wallRules());
+    auto space = spaceFor(scene.bounds, test::componentRules());
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker(
         [&scene](const ob::State *s) { return scene.distance(PoseStateSpace::getPose(s).position) >= 3.0; });
     setPorts(ss, Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({150, 40, 40}, {1, 0, 0}));
-    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), settings, kTubeRadius);
+    auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(), settings, test::kTubeRadius);
     ss.setPlanner(planner);
     ASSERT_EQ(ss.solve(10.0), ob::PlannerStatus::EXACT_SOLUTION);
     const Route &route = planner->lastResult().route;
@@ -159,11 +156,11 @@ TEST(GridRouter, SealedGoalIsReportedUnsolved)
 {
     const test::Scene scene = test::sealedScene();
     const RoutingSettings settings = wallSettings();
-    auto space = spaceFor(scene.bounds, wallRules());
+    auto space = spaceFor(scene.bounds, test::componentRules());
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker([](const ob::State *) { return true; });
     setPorts(ss, Pose::make({10, 40, 40}, {1, 0, 0}), Pose::make({95, 40, 40}, {1, 0, 0}));
-    ss.setPlanner(std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings, kTubeRadius));
+    ss.setPlanner(std::make_shared<GridRouter>(ss.getSpaceInformation(), scene.environment(), settings, test::kTubeRadius));
     const ob::PlannerStatus status = ss.solve(10.0);
     EXPECT_FALSE(ss.haveExactSolutionPath());
     EXPECT_EQ(status, ob::PlannerStatus::ABORT);

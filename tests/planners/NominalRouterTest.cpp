@@ -47,17 +47,13 @@ namespace
         return s;
     }
 
-    /** The component of the synthetic scenes. */
-    constexpr double kTubeRadius = 3.0;
-    ManufacturingRules smallRules() { return ManufacturingRules(20.0, 4.0); }
-
     RouteRequest requestFor(const Ports &ports)
     {
         RouteRequest request;
         request.start = ports.start;
         request.goal = ports.goal;
-        request.rules = smallRules();
-        request.tubeRadius = kTubeRadius;
+        request.rules = test::componentRules();
+        request.tubeRadius = test::kTubeRadius;
         return request;
     }
 
@@ -79,7 +75,7 @@ namespace
     {
         double cost = settings.weights.length * segment.length() + (segment.isBend() ? settings.weights.segments : 0.0);
         if (settings.weights.clearance > 0.0)
-            cost += settings.weights.clearance * 3.14159265358979323846 * kTubeRadius * kTubeRadius *
+            cost += settings.weights.clearance * 3.14159265358979323846 * test::kTubeRadius * test::kTubeRadius *
                     roadmap.cost().clearanceIntegral(segment);
         return cost;
     }
@@ -189,7 +185,7 @@ namespace
         const auto joint = route.maxJointError();
         EXPECT_LT(joint.first, 1e-9);
         EXPECT_LT(joint.second, 1e-9);
-        for (const RuleViolation &v : route.checkManufacturing(smallRules()))
+        for (const RuleViolation &v : route.checkManufacturing(test::componentRules()))
             ADD_FAILURE() << v.message();
         double cost = 0.0;
         for (const ConstructionSegment &segment : route.segments())

@@ -10,10 +10,17 @@
 
 #include <Eigen/Core>
 
+#include "flexroute/geometry/ManufacturingRules.h"
 #include "flexroute/planners/RoutingEnvironment.h"
 
 namespace flexroute::test
 {
+    /** The radius of the component the synthetic scenes are routed for [mm]. */
+    inline constexpr double kTubeRadius = 3.0;
+
+    /** Its manufacturing rules: r_min 20, l_min 4. */
+    inline ManufacturingRules componentRules() { return ManufacturingRules(20.0, 4.0); }
+
     struct Box
     {
         Eigen::Vector3d min;
@@ -30,7 +37,7 @@ namespace flexroute::test
     {
         Bounds bounds;
         std::vector<Box> boxes;
-        double tubeRadius{3.0};
+        double tubeRadius{kTubeRadius};
         double sampleStep{0.5};
 
         double distance(const Eigen::Vector3d &p) const
