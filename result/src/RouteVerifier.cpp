@@ -12,6 +12,7 @@
 #include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
 #include "flexroute/common/Format.h"
+#include "flexroute/planners/RoutingCost.h"
 
 namespace flexroute
 {
@@ -111,17 +112,6 @@ namespace flexroute
         /** Eq. 12 with N = the number of bends (docs/router.md): w_L·length + w_N·bends plus a clearance
             term >= 0, so the reported cost is at least w_L·length + w_N·bends. The one place that judges
             `nominal.cost`: to be replaced by the exact Eq. 12 once planners/ offers it as a function. */
-        void checkCost(Collector &out, double cost, double length, int bends, const RoutingWeights &w, double relTolerance)
-        {
-            const double bound = w.length * length + w.segments * static_cast<double>(bends);
-            if (cost < bound - relTolerance * std::max(1.0, bound))
-                out.fail("figures", "nominal.cost", cost, bound,
-                         "reported " + general(cost) + " < w_L * length + w_N * bends = " + general(bound) +
-                             " (Eq. 12 lower bound)");
-            out.note("nominal.cost: only the lower bound w_L * length + w_N * bends was checked (the clearance "
-                     "term uses the router's distance field)");
-        }
-
         class Verifier
         {
         public:
@@ -486,7 +476,7 @@ namespace flexroute
                             tolerance(report_.minStraightLength));
                 checkFigure("nominal.bends", nominal.bends, report_.arcCount, 0.0);
                 checkMinClearance(nominal);
-                checkCost(out_, nominal.cost, report_.length, report_.arcCount, scenario_.routing.weights, tol_.figure);
+                checkCost(nominal);
             }
 
             /** min_clearance lies between the dense minimum (minus the Lipschitz slack of the dense
@@ -512,6 +502,56 @@ namespace flexroute
                 for (std::size_t i = 1; i < samples.size(); ++i)
                     gap = std::max(gap, samples[i].s - samples[i - 1].s);
                 return std::min(gap, kMaxSampleGap);
+            }
+
+            /** nominal.cost against Eq. 12 recomputed from the segments alone (RoutingCost), with the
+                weights the route was made with (refined.weights when the feedback loop ran, else the
+                scenario's): w_L·length + w_N·bends, plus w_φ·A·∫φ ds when w_φ > 0 (φ =
+                World::clearanceCost, Simpson on each piece at a step of at most an eighth of the
+                distance field's cell). The router integrated on its construction segments at its
+                own step h_r (routing clearance step, h/4 by default), and route.json merges their
+                straight runs, so the two integrals differ by the quadrature errors: each is within
+                h²/6·V(φ') of the exact one (SimpsonRule::errorBound; V(φ') = the total variation of
+                dφ/ds along the route, estimated from the verifier's nodes and doubled for what they
+                miss). The cost may differ from the recomputed one by w_φ·A times those two bounds
+                plus the figure tolerance; without the clearance term it must equal it. */
+            void checkCost(const NominalResult &nominal)
+            {
+                const double cost = nominal.cost;
+                RoutingWeights weights = scenario_.routing.weights;
+                if (refined_ != nullptr)
+                {
+                    weights.length = refined_->weights.length;
+                    weights.clearance = refined_->weights.clearance;
+                    weights.segments = refined_->weights.segments;
+                }
+                const double cell = world_.fieldCellSize();
+                const double step = cell > 0.0 ? std::min(tol_.sampleStep, cell / 8.0) : tol_.sampleStep;
+                const RoutingCost eq12(weights, scenario_.component.radius, step,
+                                       [this](const Eigen::Vector3d &p) { return world_.clearanceCost(p); });
+                RoutingCost::PieceQuadrature clearance;
+                double tolerance = tol_.figure * std::max(1.0, std::abs(cost));
+                double quadrature = 0.0;
+                if (eq12.hasClearanceTerm())
+                {
+                    clearance = eq12.clearanceAlong(chain_.pieces);
+                    const double variation = 2.0 * clearance.slopeVariation;
+                    quadrature = eq12.clearanceTerm(SimpsonRule::errorBound(scenario_.routing.quadratureStep(), variation) +
+                                                    SimpsonRule::errorBound(step, variation));
+                    tolerance += quadrature;
+                }
+                const double recomputed = eq12.cost(report_.length, report_.arcCount, clearance.integral);
+                const std::string terms =
+                    eq12.hasClearanceTerm() ? "w_L * length + w_N * bends + w_phi * A * int phi ds" : "w_L * length + w_N * bends";
+                if (!(std::abs(cost - recomputed) <= tolerance))
+                    out_.fail("figures", "nominal.cost", cost, recomputed,
+                              "reported " + general(cost) + ", Eq. 12 recomputed " + general(recomputed) + " = " + terms +
+                                  " (tolerance " + general(tolerance) + ")");
+                if (eq12.hasClearanceTerm())
+                    out_.note("nominal.cost: clearance term w_phi * A * int phi ds = " +
+                              general(eq12.clearanceTerm(clearance.integral)) +
+                              " recomputed with the world's clearance cost; allowed quadrature difference " +
+                              general(quadrature));
             }
 
             void checkSamples()

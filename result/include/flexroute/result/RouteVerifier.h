@@ -75,8 +75,10 @@ namespace flexroute
         min_straight_length, min_clearance, bends, the samples' s, positions, tangents and
         clearances; for `refined`: its samples' clearances, min_clearance, min_bend_radius, length,
         end positions and `feasible`) equal to the recomputed ones (+inf standing for null);
-        `nominal.cost` at least w_L·length + w_N·bends with the scenario's weights (Eq. 12 without its
-        clearance term, N the number of bends as docs/router.md reads it). A structurally broken file
+        `nominal.cost` equal to Eq. 12 recomputed from the segments with RoutingCost and the weights
+        the route was made with (refined.weights when the loop ran, else the scenario's): exactly
+        without the clearance term, within the stated Simpson quadrature bound with it (docs/route.md).
+        A structurally broken file
         is the reader's to reject (readRouteJson() names the key).
         \throws InvalidArgument when a tolerance is not positive. */
     VerificationReport verifyRoute(const Scenario &scenario, const World &world, const RouteResult &route,
