@@ -114,11 +114,8 @@ namespace flexroute
                     const Eigen::Vector3d lo = (a.cwiseMin(b).cwiseMin(c) - origin_).array() - band;
                     const Eigen::Vector3d hi = (a.cwiseMax(b).cwiseMax(c) - origin_).array() + band;
                     int from[3], to[3];
-                    for (int axis = 0; axis < 3; ++axis)
-                    {
-                        from[axis] = static_cast<int>(std::max(0.0, std::ceil(lo[axis] / h_)));
-                        to[axis] = static_cast<int>(std::min<double>(n_[axis] - 1, std::floor(hi[axis] / h_)));
-                    }
+                    if (!nodeRange(lo, hi, from, to))
+                        continue;  // the triangle's band misses the grid
                     from[2] = std::max<int>(from[2], static_cast<int>(kBegin));
                     to[2] = std::min<int>(to[2], static_cast<int>(kEnd) - 1);
                     for (int k = from[2]; k <= to[2]; ++k)
@@ -132,6 +129,21 @@ namespace flexroute
                             }
                 }
         });
+    }
+
+    bool DistanceField::nodeRange(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi, int from[3], int to[3]) const
+    {
+        for (int axis = 0; axis < 3; ++axis)
+        {
+            // Clamped in double before the conversion: a surface far beyond the grid (or not finite)
+            // would overflow int.
+            const double first = std::ceil(lo[axis] / h_), last = std::floor(hi[axis] / h_);
+            if (!(first <= last) || first > n_[axis] - 1 || last < 0.0)
+                return false;
+            from[axis] = static_cast<int>(std::max(0.0, first));
+            to[axis] = static_cast<int>(std::min<double>(n_[axis] - 1, last));
+        }
+        return true;
     }
 
     void DistanceField::propagate(int threads)

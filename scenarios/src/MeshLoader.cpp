@@ -26,6 +26,19 @@ namespace flexroute
             return ScenarioError("", keyPath + ".file", problem);
         }
 
+        /** The placed mesh must obey the reader's length limit, so that sums and squares of its
+            coordinates stay finite downstream (the distance field indexes them). */
+        void requireCoordinatesWithinLimit(const TriangleMesh &mesh, const std::string &path, const std::string &keyPath)
+        {
+            const Eigen::AlignedBox3d box = mesh.boundingBox();
+            const double reach = std::max(box.min().cwiseAbs().maxCoeff(), box.max().cwiseAbs().maxCoeff());
+            if (!(reach <= kMaxMeshCoordinate))
+                throw ScenarioError("", keyPath,
+                                    "mesh file '" + path + "' placed by scale, rotation and translation reaches " +
+                                        formatNumber(reach) + " mm; every coordinate must be at most " +
+                                        formatNumber(kMaxMeshCoordinate) + " mm in magnitude");
+        }
+
         ScenarioError indexOutOfRange(const std::string &path, const std::string &keyPath)
         {
             return fileError(keyPath, "mesh file '" + path + "' has a face index out of range");
@@ -171,6 +184,7 @@ namespace flexroute
         if (spec.scale != 1.0 || spec.rotation != Eigen::Matrix3d::Identity() || !spec.translation.isZero(0.0))
             for (Eigen::Vector3d &v : mesh.vertices)
                 v = spec.rotation * (spec.scale * v) + spec.translation;
+        requireCoordinatesWithinLimit(mesh, file.string(), keyPath);
         return mesh;
     }
 }  // namespace flexroute

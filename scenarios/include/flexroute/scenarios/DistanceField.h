@@ -74,6 +74,9 @@ namespace flexroute
             return (static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i;
         }
         void rasterizeSurfaces(const std::vector<const TriangleBvh *> &surfaces, int threads);
+        /** The node index range [from, to] per axis inside the grid of the box [lo, hi] (relative to
+            origin_); false when the box misses the grid or is not finite. */
+        bool nodeRange(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi, int from[3], int to[3]) const;
         void propagate(int threads);
         void addSolids(const std::vector<const Obstacle *> &solids, int threads);
 

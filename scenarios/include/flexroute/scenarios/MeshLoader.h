@@ -8,6 +8,10 @@
 
 namespace flexroute
 {
+    /** \brief Largest coordinate magnitude [mm] of a placed mesh vertex: the scenario reader's limit
+        for every length and coordinate (docs/scenario.md), applied after scale, rotation and translation. */
+    inline constexpr double kMaxMeshCoordinate = 1e9;
+
     /** \brief Reads triangle surfaces from STL (ASCII and binary), OBJ, PLY, OFF, glTF/GLB and the
         other formats assimp knows.
 
@@ -31,7 +35,8 @@ namespace flexroute
         /** \brief readFile() of \e spec.file, placed by scale, then rotation, then translation.
             A relative file name that does not exist as given is looked up next to
             \e scenarioFile (when that is not empty).
-            \throws ScenarioError as readFile(), and for a scale that is not finite and > 0. */
+            \throws ScenarioError as readFile(), for a scale that is not finite and > 0, and (key path
+            \e keyPath) for a placed vertex beyond kMaxMeshCoordinate. */
         static TriangleMesh load(const MeshSpec &spec, const std::string &keyPath, const std::string &scenarioFile = "");
 
         /** \brief True when \e path holds a binary STL (its size is 84 + 50 · the count in its header). */

@@ -1,0 +1,123 @@
+// World preparation at the edges of what the scenario format allows: surfaces far beyond the grid,
+// placed meshes beyond the 1e9 mm length limit, subnormal radii and grid spacings.
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "flexroute/scenarios/DistanceField.h"
+#include "flexroute/scenarios/MeshLoader.h"
+#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/scenarios/TriangleBvh.h"
+#include "flexroute/scenarios/World.h"
+
+#include "WorldTestGeometry.h"
+
+#include "ScenarioTestFiles.h"
+
+using namespace flexroute;
+using Eigen::Vector3d;
+
+namespace
+{
+    TriangleMesh oneTriangle(const Vector3d &a, const Vector3d &b, const Vector3d &c)
+    {
+        TriangleMesh mesh;
+        mesh.vertices = {a, b, c};
+        mesh.triangles = {{0, 1, 2}};
+        return mesh;
+    }
+
+    Scenario portsOnTheXAxis()
+    {
+        Scenario s;
+        s.name = "limits";
+        s.sourceFile = "limits.yaml";
+        s.component.radius = 2.0;
+        s.component.minBendRadius = 10.0;
+        s.routing.gridSpacing = 10.0;
+        s.bounds = Bounds{{-50, -50, -50}, {250, 50, 50}};
+        s.start = Pose{{0, 0, 0}, {1, 0, 0}};
+        s.goal = Pose{{200, 0, 0}, {1, 0, 0}};
+        return s;
+    }
+
+    WorldOptions smallField()
+    {
+        WorldOptions options;
+        options.threads = 1;
+        options.maxFieldNodes = 200'000;
+        return options;
+    }
+}  // namespace
+
+TEST(WorldLimits, SurfacesFarBeyondTheGridLeaveTheFieldAtItsCap)
+{
+    // Triangles 1e10 mm away on every side (their node ranges overflow int) and one crossing the
+    // region, 1e10 mm wide, in the plane z = 20: the field there is |z - 20| within its bound.
+    const Eigen::AlignedBox3d region(Vector3d(-50, -50, -50), Vector3d(50, 50, 50));
+    std::vector<TriangleBvh> bvhs;
+    for (double far : {1e10, -1e10, 1e30})
+        for (int axis = 0; axis < 3; ++axis)
+        {
+            Vector3d a = Vector3d::Constant(-1e10), b = Vector3d::Constant(1e10), c(1e10, -1e10, 1e10);
+            a[axis] = b[axis] = c[axis] = far;
+            bvhs.emplace_back(oneTriangle(a, b, c));
+        }
+    bvhs.emplace_back(oneTriangle({-1e10, -1e10, 20}, {1e10, -1e10, 20}, {0, 1e10, 20}));
+    std::vector<const TriangleBvh *> surfaces;
+    for (const TriangleBvh &bvh : bvhs)
+        surfaces.push_back(&bvh);
+    const double cap = 30.0;
+    const DistanceField field(region, 5.0, cap, {}, surfaces, 2);
+    const auto &n = field.dimensions();
+    int checked = 0;
+    for (int k = 0; k < n[2]; ++k)
+        for (int j = 0; j < n[1]; ++j)
+            for (int i = 0; i < n[0]; ++i)
+            {
+                const double exact = std::abs(field.nodePosition(i, j, k).z() - 20.0);
+                ASSERT_LE(field.nodeValue(i, j, k), std::min(exact, cap) + field.errorBound()) << i << " " << j << " " << k;
+                ASSERT_GE(field.nodeValue(i, j, k), std::min(exact, cap) - field.errorBound()) << i << " " << j << " " << k;
+                ++checked;
+            }
+    EXPECT_GT(checked, 1000);
+}
+
+TEST(WorldLimits, PlacedMeshBeyondTheLengthLimitIsRefused)
+{
+    const std::string path = scenariotest::tempPath("limits", "unit.stl");
+    worldtest::writeBinaryStl(path, {{1, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+    MeshSpec spec;
+    spec.file = path;
+    EXPECT_NO_THROW(MeshLoader::load(spec, "obstacles[2].mesh"));
+    spec.scale = 1e9;  // exactly at the limit
+    EXPECT_NO_THROW(MeshLoader::load(spec, "obstacles[2].mesh"));
+    for (double scale : {1.0000001e9, 1e10, 1e300})
+    {
+        spec.scale = scale;
+        try
+        {
+            MeshLoader::load(spec, "obstacles[2].mesh");
+            ADD_FAILURE() << "scale " << scale << " accepted";
+        }
+        catch (const ScenarioError &error)
+        {
+            EXPECT_EQ(error.keyPath(), "obstacles[2].mesh");
+            EXPECT_NE(error.problem().find("every coordinate must be at most 1000000000 mm"), std::string::npos)
+                << error.what();
+        }
+    }
+    // The same limit holds for the file's own coordinates, and after a translation.
+    const std::string far = scenariotest::tempPath("limits", "far.stl");
+    worldtest::writeBinaryStl(far, {{1e10, 0, 0}, {0, 1, 0}, {0, 0, 1}});
+    spec.file = far;
+    spec.scale = 1.0;
+    EXPECT_THROW(MeshLoader::load(spec, "obstacles[2].mesh"), ScenarioError);
+    spec.file = path;
+    spec.translation = {1e9, 0, 0};
+    EXPECT_THROW(MeshLoader::load(spec, "obstacles[2].mesh"), ScenarioError);
+    std::remove(path.c_str());
+    std::remove(far.c_str());
+}
