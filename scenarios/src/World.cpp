@@ -472,8 +472,15 @@ namespace flexroute
                    (std::ceil((region.sizes().z() + pad) / h) + 1);
         };
         if (options.fieldCellSize <= 0.0)
+        {
+            // The grid holds at least volume / h^3 nodes, so no cell below that root fits: start
+            // there. Growing a tiny cell instead may never end (a subnormal times 1.25 rounds back
+            // to itself: component.radius 5e-324 hung here).
+            const double volume = region.sizes().prod();
+            cell = std::max(cell, std::cbrt(volume / static_cast<double>(options.maxFieldNodes)));
             while (nodesFor(cell) > static_cast<double>(options.maxFieldNodes))
                 cell *= 1.25;
+        }
         field = std::make_unique<DistanceField>(region, cell, capFor(cell), solids, surfaces, threads,
                                                 options.maxFieldNodes);
         timings.distanceField = secondsSince(stageStart);
@@ -488,15 +495,15 @@ namespace flexroute
         // Samples of the cross-section disc, at most r/16 apart: every disc point lies within
         // r/16/sqrt(2) of one, so a disc touching an obstacle has a sample with d <= that.
         const double r = scenario.component.radius;
-        const double spacing = r / 16.0;
-        const double cover = spacing / std::sqrt(2.0);
+        const double cover = r / 16.0 / std::sqrt(2.0);
         const Eigen::Vector3d n = port.direction.normalized();
         const Eigen::Vector3d u = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
         const Eigen::Vector3d v = n.cross(u);
         for (int ring = 0; ring <= 16; ++ring)
         {
             const double rho = r * ring / 16.0;
-            const int samples = std::max(1, static_cast<int>(std::ceil(2.0 * M_PI * rho / spacing)));
+            // 2 pi rho / (r / 16) samples, counted from the ring index: r / 16 may underflow to 0.
+            const int samples = std::max(1, static_cast<int>(std::ceil(2.0 * M_PI * ring)));
             for (int k = 0; k < samples; ++k)
             {
                 const double angle = 2.0 * M_PI * k / samples;

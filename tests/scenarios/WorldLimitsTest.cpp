@@ -121,3 +121,34 @@ TEST(WorldLimits, PlacedMeshBeyondTheLengthLimitIsRefused)
     std::remove(path.c_str());
     std::remove(far.c_str());
 }
+
+TEST(WorldLimits, SubnormalRadiusOrGridSpacingStillPrepareAWorld)
+{
+    // A subnormal cell times 1.25 rounds back to itself: the automatic field cell once grew forever.
+    const double subnormal = std::numeric_limits<double>::denorm_min();
+    for (int which = 0; which < 2; ++which)
+    {
+        Scenario s = portsOnTheXAxis();
+        (which == 0 ? s.component.radius : s.routing.gridSpacing) = subnormal;
+        s.obstacles.push_back({SphereSpec{{100, 20, 0}, 5.0}, "obstacles[0].sphere"});
+        const auto world = World::build(s, smallField());
+        const double h = world->fieldCellSize();
+        const Eigen::Vector3d size = world->bounds().max - world->bounds().min;
+        ASSERT_TRUE(std::isfinite(h) && h > 0.0);
+        EXPECT_LE(size.prod() / (h * h * h), 200'000.0) << "the field keeps to its node cap";
+        EXPECT_NEAR(world->distance({100, 0, 0}), 15.0, 1e-12);
+    }
+    // The port check still sees an obstacle on the port with a subnormal radius.
+    Scenario s = portsOnTheXAxis();
+    s.component.radius = subnormal;
+    s.obstacles.push_back({SphereSpec{{0, 0, 0}, 1.0}, "obstacles[0].sphere"});
+    try
+    {
+        World::build(s, smallField());
+        ADD_FAILURE() << "a port inside a sphere was accepted";
+    }
+    catch (const ScenarioError &error)
+    {
+        EXPECT_EQ(error.keyPath(), "start.position");
+    }
+}
