@@ -16,7 +16,11 @@ endif()
 find_package(fcl 0.7 REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
-find_package(assimp REQUIRED)
+# assimp is no dependency of the libraries (flexroute reads every mesh format itself); the scenario
+# tests and the world benchmark compare flexroute's readers with it.
+if(FLEXROUTE_BUILD_TESTS OR FLEXROUTE_BUILD_BENCHMARKS)
+  find_package(assimp REQUIRED)
+endif()
 
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(IPOPT REQUIRED IMPORTED_TARGET ipopt)

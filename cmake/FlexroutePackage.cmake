@@ -1,7 +1,7 @@
 # Install/export block: `cmake --install <build> --prefix P` puts headers, the flexroute libraries and
 # the CMake package `flexroute` (namespaced targets flexroute::<name>, umbrella flexroute::flexroute,
 # version file) under P. Libraries are static by default: the config therefore re-finds every
-# private dependency (fcl, yaml-cpp, assimp, nlohmann_json, Threads, Ipopt via pkg-config), which
+# private dependency (fcl, yaml-cpp, nlohmann_json, Threads, Ipopt via pkg-config), which
 # static linking of consumers needs, and exports the flexroute_ompl INTERFACE wrapper of OMPL (as flexroute::flexroute_ompl).
 include(CMakePackageConfigHelpers)
 

@@ -1,29 +1,108 @@
 #include "flexroute/scenarios/MeshLoader.h"
 
 #include <algorithm>
-#include <cctype>
 #include <cmath>
-#include <cstdint>
-#include <cstring>
 #include <filesystem>
-#include <fstream>
-
-#include <assimp/Importer.hpp>
-#include <assimp/postprocess.h>
-#include <assimp/scene.h>
 
 #include "flexroute/scenarios/ScenarioError.h"
 
+#include "GltfReader.h"
+#include "MeshFile.h"
+#include "MeshText.h"
+#include "ObjReader.h"
 #include "OffReader.h"
 #include "PlyReader.h"
+#include "StlReader.h"
 
 namespace flexroute
 {
     namespace
     {
+        enum class MeshFormat
+        {
+            Stl,
+            Obj,
+            Ply,
+            Off,
+            Gltf
+        };
+
+        const char *const kSupported = ".stl, .obj, .ply, .off, .gltf or .glb";
+
         ScenarioError fileError(const std::string &keyPath, const std::string &problem)
         {
             return ScenarioError("", keyPath + ".file", problem);
+        }
+
+        MeshFormat formatOfExtension(const std::string &path, const std::string &keyPath)
+        {
+            const std::string extension = mesh_text::lowercaseExtension(path);
+            if (extension == ".stl")
+                return MeshFormat::Stl;
+            if (extension == ".obj")
+                return MeshFormat::Obj;
+            if (extension == ".ply")
+                return MeshFormat::Ply;
+            if (extension == ".off")
+                return MeshFormat::Off;
+            if (extension == ".gltf" || extension == ".glb")
+                return MeshFormat::Gltf;
+            throw fileError(keyPath, "mesh file '" + path + "': " +
+                                         (extension.empty() ? std::string("has no extension")
+                                                            : "the format " + mesh_text::quoted(extension) + " is not supported") +
+                                         "; mesh files are " + kSupported);
+        }
+
+        const char *formatName(MeshFormat format)
+        {
+            switch (format)
+            {
+                case MeshFormat::Stl: return "STL";
+                case MeshFormat::Obj: return "OBJ";
+                case MeshFormat::Ply: return "PLY";
+                case MeshFormat::Off: return "OFF";
+                default: return "glTF";
+            }
+        }
+
+        /** What \e bytes recognisably are, by their first bytes ("" when nothing is recognised;
+            OBJ and STL have no magic to recognise them by). */
+        std::string recognisedContent(std::string_view bytes)
+        {
+            std::string_view start = bytes.substr(0, 512);
+            if (start.substr(0, 3) == "\xEF\xBB\xBF")
+                start.remove_prefix(3);
+            if (GltfReader::isGlb(start))
+                return "glTF";
+            if (start.substr(0, 4) == std::string_view("PK\x03\x04", 4))
+                return "a zip archive (3MF, ...)";
+            if (start.substr(0, 18) == "Kaydara FBX Binary")
+                return "FBX";
+            if (start.substr(0, 7) == "BLENDER")
+                return "Blender";
+            if (PlyReader::startsWithMagic(start) && start.size() > 3 && std::isspace(static_cast<unsigned char>(start[3])))
+                return "PLY";
+            if (OffReader::startsWithHeader(start))
+                return "OFF";
+            const std::size_t first = start.find_first_not_of(" \t\r\n");
+            if (first != std::string_view::npos && start[first] == '<')
+                return "XML (COLLADA, AMF, X3D, ...)";
+            if (first != std::string_view::npos && start[first] == '{')
+                return "glTF";  // JSON
+            return "";
+        }
+
+        /** A file whose extension says \e format but whose content is recognisably another format
+            is refused: flexroute reads each format with its own reader only. */
+        void requireContentMatches(MeshFormat format, std::string_view bytes, const std::string &path,
+                                   const std::string &keyPath)
+        {
+            if (format == MeshFormat::Stl && StlReader::isBinary(bytes))
+                return;  // a binary STL's 80-byte header may hold anything
+            const std::string content = recognisedContent(bytes);
+            if (!content.empty() && content != formatName(format))
+                throw fileError(keyPath, "mesh file '" + path + "' is named " + formatName(format) +
+                                             " but holds " + content + " content; mesh files are " + kSupported);
         }
 
         /** The placed mesh must obey the reader's length limit, so that sums and squares of its
@@ -39,104 +118,34 @@ namespace flexroute
                                         formatNumber(kMaxMeshCoordinate) + " mm in magnitude");
         }
 
-        ScenarioError indexOutOfRange(const std::string &path, const std::string &keyPath)
+        /** The folder tree a mesh's referenced files must lie in: the scenario's, when the mesh
+            file lies in it, else the mesh file's own folder. */
+        std::string referenceRootFor(const std::filesystem::path &file, const std::string &scenarioFile)
         {
-            return fileError(keyPath, "mesh file '" + path + "' has a face index out of range");
-        }
-
-        /** Appends the triangles of \e node and its children; \e path and \e keyPath name the file in errors. */
-        void appendNode(const aiScene &scene, const aiNode &node, const aiMatrix4x4 &parent, TriangleMesh &out,
-                        const std::string &path, const std::string &keyPath)
-        {
-            const aiMatrix4x4 transform = parent * node.mTransformation;
-            for (unsigned m = 0; m < node.mNumMeshes; ++m)
-            {
-                const aiMesh &mesh = *scene.mMeshes[node.mMeshes[m]];
-                const auto base = static_cast<std::uint32_t>(out.vertices.size());
-                for (unsigned v = 0; v < mesh.mNumVertices; ++v)
-                {
-                    const aiVector3D p = transform * mesh.mVertices[v];
-                    out.vertices.emplace_back(p.x, p.y, p.z);
-                }
-                for (unsigned f = 0; f < mesh.mNumFaces; ++f)
-                {
-                    // Polygons are fanned here rather than by aiProcess_Triangulate: Debian's assimp 5.2
-                    // is built with its internal asserts, and its triangulation aborts the process on a
-                    // PLY/OFF file with one malformed face (found by tests/fuzz/mesh_loader_fuzzer).
-                    const aiFace &face = mesh.mFaces[f];
-                    if (face.mNumIndices < 3)
-                        continue;  // points and lines carry no surface
-                    for (unsigned k = 0; k < face.mNumIndices; ++k)
-                        if (face.mIndices[k] >= mesh.mNumVertices)
-                            throw indexOutOfRange(path, keyPath);
-                    for (unsigned k = 1; k + 1 < face.mNumIndices; ++k)
-                        out.triangles.push_back(
-                            {base + face.mIndices[0], base + face.mIndices[k], base + face.mIndices[k + 1]});
-                }
-            }
-            for (unsigned c = 0; c < node.mNumChildren; ++c)
-                appendNode(scene, *node.mChildren[c], transform, out, path, keyPath);
+            namespace fs = std::filesystem;
+            if (scenarioFile.empty())
+                return "";
+            std::error_code error;
+            const fs::path scenarioDir = fs::weakly_canonical(fs::absolute(fs::path(scenarioFile), error).parent_path(), error);
+            const fs::path mesh = fs::weakly_canonical(fs::absolute(file, error), error);
+            if (error)
+                return "";
+            const fs::path inside = mesh.lexically_relative(scenarioDir);
+            return !inside.empty() && *inside.begin() != ".." ? scenarioDir.string() : "";
         }
     }  // namespace
 
     bool MeshLoader::isBinaryStl(const std::string &path)
     {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            return false;
-        char header[84];
-        if (!in.read(header, sizeof header))
-            return false;
-        std::uint32_t count = 0;
-        std::memcpy(&count, header + 80, 4);
-        std::error_code error;
-        const auto size = std::filesystem::file_size(path, error);
-        return !error && size == 84 + 50 * static_cast<std::uintmax_t>(count) && count > 0;
-    }
-
-    TriangleMesh MeshLoader::readBinaryStl(const std::string &path, const std::string &keyPath)
-    {
-        std::ifstream in(path, std::ios::binary);
-        char header[84];
-        if (!in.read(header, sizeof header))
-            throw fileError(keyPath, "cannot read mesh file '" + path + "'");
-        std::uint32_t count = 0;
-        std::memcpy(&count, header + 80, 4);
-        TriangleMesh mesh;
-        mesh.vertices.reserve(3 * static_cast<std::size_t>(count));
-        mesh.triangles.reserve(count);
-        // Read in blocks: a whole-file buffer would cost as much again in fresh pages.
-        constexpr std::uint32_t kBlock = 1 << 14;
-        std::vector<char> block(50 * static_cast<std::size_t>(kBlock));
-        for (std::uint32_t done = 0; done < count;)
+        mesh_file::Budget budget = mesh_file::budgetOf(MeshLimits{});
+        try
         {
-            const std::uint32_t n = std::min(kBlock, count - done);
-            if (!in.read(block.data(), 50 * static_cast<std::streamsize>(n)))
-                throw fileError(keyPath, "cannot read mesh file '" + path + "' (truncated)");
-            const char *record = block.data();
-            for (std::uint32_t t = 0; t < n; ++t, record += 50)
-            {
-                float corners[9];
-                std::memcpy(corners, record + 12, sizeof corners);  // skip the stored normal
-                const auto base = static_cast<std::uint32_t>(mesh.vertices.size());
-                for (int k = 0; k < 3; ++k)
-                    mesh.vertices.emplace_back(corners[3 * k], corners[3 * k + 1], corners[3 * k + 2]);
-                mesh.triangles.push_back({base, base + 1, base + 2});
-            }
-            done += n;
+            return StlReader::isBinary(mesh_file::readRegularFile(path, "mesh file", budget, ""));
         }
-        return mesh;
-    }
-
-    TriangleMesh MeshLoader::readWithAssimp(const std::string &path, const std::string &keyPath)
-    {
-        Assimp::Importer importer;
-        const aiScene *scene = importer.ReadFile(path, 0);
-        if (scene == nullptr || scene->mRootNode == nullptr)
-            throw fileError(keyPath, "cannot load mesh file '" + path + "': " + importer.GetErrorString());
-        TriangleMesh mesh;
-        appendNode(*scene, *scene->mRootNode, aiMatrix4x4(), mesh, path, keyPath);
-        return mesh;
+        catch (const ScenarioError &)
+        {
+            return false;
+        }
     }
 
     void MeshLoader::dropDegenerateTriangles(TriangleMesh &mesh)
@@ -155,22 +164,32 @@ namespace flexroute
         mesh.triangles.resize(kept);
     }
 
-    TriangleMesh MeshLoader::readFile(const std::string &path, const std::string &keyPath)
+    TriangleMesh MeshLoader::readFile(const std::string &path, const std::string &keyPath, const MeshLimits &limits,
+                                      std::size_t *trianglesRead)
     {
-        std::error_code error;
-        if (!std::filesystem::is_regular_file(path, error))
-            throw fileError(keyPath, "mesh file '" + path + "' does not exist or is not a regular file");
-        TriangleMesh mesh = isBinaryStl(path)       ? readBinaryStl(path, keyPath)
-                            : OffReader::isOff(path) ? OffReader::read(path, keyPath)
-                            : PlyReader::isPly(path) ? PlyReader::read(path, keyPath)
-                                                     : readWithAssimp(path, keyPath);
+        const MeshFormat format = formatOfExtension(path, keyPath);
+        mesh_file::Budget budget = mesh_file::budgetOf(limits);
+        const std::string bytes = mesh_file::readRegularFile(path, "mesh file", budget, keyPath);
+        requireContentMatches(format, bytes, path, keyPath);
+        TriangleMesh mesh;
+        switch (format)
+        {
+            case MeshFormat::Stl: mesh = StlReader::parse(bytes, path, keyPath, budget); break;
+            case MeshFormat::Obj: mesh = ObjReader::parse(bytes, path, keyPath, budget); break;
+            case MeshFormat::Ply: mesh = PlyReader::parse(bytes, path, keyPath, budget); break;
+            case MeshFormat::Off: mesh = OffReader::parse(bytes, path, keyPath, budget); break;
+            case MeshFormat::Gltf: mesh = GltfReader::parse(bytes, path, keyPath, budget, limits.referenceRoot); break;
+        }
+        if (trianglesRead != nullptr)
+            *trianglesRead = mesh.triangles.size();
         dropDegenerateTriangles(mesh);
         if (mesh.triangles.empty())
             throw fileError(keyPath, "mesh file '" + path + "' holds no triangles");
         return mesh;
     }
 
-    TriangleMesh MeshLoader::load(const MeshSpec &spec, const std::string &keyPath, const std::string &scenarioFile)
+    TriangleMesh MeshLoader::load(const MeshSpec &spec, const std::string &keyPath, const std::string &scenarioFile,
+                                  const MeshLimits &limits, std::size_t *trianglesRead)
     {
         if (!std::isfinite(spec.scale) || spec.scale <= 0.0)
             throw ScenarioError("", keyPath + ".scale", "must be a finite number > 0, got " + formatNumber(spec.scale));
@@ -180,7 +199,10 @@ namespace flexroute
         std::error_code error;
         if (file.is_relative() && !std::filesystem::exists(file, error) && !scenarioFile.empty())
             file = std::filesystem::path(scenarioFile).parent_path() / file;
-        TriangleMesh mesh = readFile(file.string(), keyPath);
+        MeshLimits placed = limits;
+        if (placed.referenceRoot.empty())
+            placed.referenceRoot = referenceRootFor(file, scenarioFile);
+        TriangleMesh mesh = readFile(file.string(), keyPath, placed, trianglesRead);
         if (spec.scale != 1.0 || spec.rotation != Eigen::Matrix3d::Identity() || !spec.translation.isZero(0.0))
             for (Eigen::Vector3d &v : mesh.vertices)
                 v = spec.rotation * (spec.scale * v) + spec.translation;

@@ -5,6 +5,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <charconv>
 #include <string>
 #include <string_view>
 #include <vector>
@@ -26,6 +27,15 @@ namespace flexroute::mesh_text
                 words.push_back(text.substr(start, i - start));
         }
         return words;
+    }
+
+    /** Parses \e word whole as a decimal number (a leading '+' allowed, as OBJ and STL writers use it). */
+    inline bool parseNumber(std::string_view word, double &value)
+    {
+        if (word.size() > 1 && word[0] == '+' && word[1] != '-')
+            word.remove_prefix(1);
+        const auto [end, error] = std::from_chars(word.data(), word.data() + word.size(), value);
+        return error == std::errc() && end == word.data() + word.size();
     }
 
     /** \e word in single quotes, cut to 40 characters, for messages. */

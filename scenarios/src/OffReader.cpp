@@ -4,9 +4,6 @@
 #include <cctype>
 #include <charconv>
 #include <cstdint>
-#include <fstream>
-#include <iomanip>
-#include <iterator>
 #include <limits>
 #include <string_view>
 #include <vector>
@@ -19,7 +16,6 @@ namespace flexroute
 {
     namespace
     {
-        using mesh_text::lowercaseExtension;
         using mesh_text::quoted;
         using mesh_text::splitWords;
 
@@ -62,8 +58,9 @@ namespace flexroute
         class OffParser
         {
         public:
-            OffParser(const std::string &path, const std::string &keyPath, std::string_view text)
-              : path_(path), keyPath_(keyPath), lines_(contentLines(text))
+            OffParser(const std::string &path, const std::string &keyPath, std::string_view text,
+                      const mesh_file::Budget &budget)
+              : path_(path), keyPath_(keyPath), budget_(budget), lines_(contentLines(text))
             {
             }
 
@@ -77,6 +74,7 @@ namespace flexroute
                     fail(lines_[next_ - 1].number, "the counts promise " + std::to_string(vertexCount) + " vertices and " +
                                                        std::to_string(faceCount) + " faces but only " +
                                                        std::to_string(linesLeft) + " lines follow");
+                mesh_file::requireVertices(vertexCount, budget_, path_, keyPath_);
                 TriangleMesh mesh;
                 mesh.vertices.reserve(vertexCount);
                 for (std::size_t v = 0; v < vertexCount; ++v)
@@ -165,33 +163,29 @@ namespace flexroute
                                               std::to_string(vertexCount) + " vertices)");
                     indices[k] = static_cast<std::uint32_t>(index);
                 }
+                mesh_file::requireTriangles(mesh.triangles.size() + indices.size() - 2, budget_, path_, keyPath_);
                 for (std::size_t k = 1; k + 1 < indices.size(); ++k)
                     mesh.triangles.push_back({indices[0], indices[k], indices[k + 1]});
             }
 
             const std::string &path_;
             const std::string &keyPath_;
+            const mesh_file::Budget &budget_;
             std::vector<ContentLine> lines_;
             std::size_t next_{0};
         };
 
     }  // namespace
 
-    bool OffReader::isOff(const std::string &path)
+    bool OffReader::startsWithHeader(std::string_view text)
     {
-        if (lowercaseExtension(path) == ".off")
-            return true;
-        std::ifstream in(path, std::ios::binary);
-        std::string word;
-        return static_cast<bool>(in >> std::setw(16) >> word) && isHeaderKeyword(word);
+        const std::vector<std::string_view> words = splitWords(text.substr(0, 64));
+        return !words.empty() && isHeaderKeyword(words[0]);
     }
 
-    TriangleMesh OffReader::read(const std::string &path, const std::string &keyPath)
+    TriangleMesh OffReader::parse(std::string_view text, const std::string &path, const std::string &keyPath,
+                                  const mesh_file::Budget &budget)
     {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw ScenarioError("", keyPath + ".file", "cannot read mesh file '" + path + "'");
-        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-        return OffParser(path, keyPath, text).parse();
+        return OffParser(path, keyPath, text, budget).parse();
     }
 }  // namespace flexroute

@@ -2,8 +2,11 @@
 #define FLEXROUTE_SCENARIOS_SRC_OFFREADER_H
 
 #include <string>
+#include <string_view>
 
 #include "flexroute/scenarios/TriangleMesh.h"
+
+#include "MeshFile.h"
 
 namespace flexroute
 {
@@ -17,15 +20,15 @@ namespace flexroute
     class OffReader
     {
     public:
-        /** \brief True when \e path's extension is ".off" (any case) or its first word is an OFF
-            header keyword. */
-        static bool isOff(const std::string &path);
+        /** \brief True when the first word of \e text is an OFF header keyword. */
+        static bool startsWithHeader(std::string_view text);
 
-        /** \brief The triangles of the OFF file \e path.
+        /** \brief The triangles of the OFF file \e text (read from \e path).
             \throws ScenarioError with key path \e keyPath + ".file" naming the line and what is
-            wrong: an unreadable file, 4OFF/nOFF/binary OFF, missing or impossible counts, a
-            truncated vertex or face list, a number that does not parse, a face index out of range. */
-        static TriangleMesh read(const std::string &path, const std::string &keyPath);
+            wrong: 4OFF/nOFF/binary OFF, missing or impossible counts, a truncated vertex or face
+            list, a number that does not parse, a face index out of range, or the caps of \e budget. */
+        static TriangleMesh parse(std::string_view text, const std::string &path, const std::string &keyPath,
+                                  const mesh_file::Budget &budget);
     };
 }  // namespace flexroute
 

@@ -6,8 +6,6 @@
 #include <cmath>
 #include <cstdint>
 #include <cstring>
-#include <fstream>
-#include <iterator>
 #include <limits>
 #include <optional>
 #include <string_view>
@@ -318,7 +316,11 @@ namespace flexroute
         class MeshBuilder
         {
         public:
-            MeshBuilder(BodyReader &body, const Failure &fail) : body_(body), fail_(fail) {}
+            MeshBuilder(BodyReader &body, const Failure &fail, const mesh_file::Budget &budget, const std::string &path,
+                        const std::string &keyPath)
+              : body_(body), fail_(fail), budget_(budget), path_(path), keyPath_(keyPath)
+            {
+            }
 
             TriangleMesh build(const std::vector<Element> &elements)
             {
@@ -387,6 +389,7 @@ namespace flexroute
                     fail_("has a vertex element without x, y and z properties");
                 if (element.count > std::numeric_limits<std::uint32_t>::max())
                     fail_("has more vertices than 32-bit indices can address");
+                mesh_file::requireVertices(mesh_.vertices.size() + element.count, budget_, path_, keyPath_);
                 mesh_.vertices.reserve(static_cast<std::size_t>(element.count));
                 std::vector<double> values(element.properties.size());
                 for (std::uint64_t i = 0; i < element.count; ++i)
@@ -417,6 +420,9 @@ namespace flexroute
                 for (std::uint64_t k = 0; k < corners; ++k)
                     corners_.push_back(static_cast<std::uint32_t>(
                         body_.count(property.type, std::numeric_limits<std::uint32_t>::max(), where + " vertex index")));
+                if (corners_.size() < 3)
+                    return;
+                mesh_file::requireTriangles(mesh_.triangles.size() + corners_.size() - 2, budget_, path_, keyPath_);
                 for (std::size_t k = 1; k + 1 < corners_.size(); ++k)
                     mesh_.triangles.push_back({corners_[0], corners_[k], corners_[k + 1]});
             }
@@ -453,31 +459,23 @@ namespace flexroute
 
             BodyReader &body_;
             const Failure &fail_;
+            const mesh_file::Budget &budget_;
+            const std::string &path_;
+            const std::string &keyPath_;
             TriangleMesh mesh_;
             std::vector<std::uint32_t> corners_;
         };
 
     }  // namespace
 
-    bool PlyReader::isPly(const std::string &path)
-    {
-        if (mesh_text::lowercaseExtension(path) == ".ply")
-            return true;
-        std::ifstream in(path, std::ios::binary);
-        char start[3] = {};
-        in.read(start, sizeof start);
-        return startsWithPlyMagic(std::string_view(start, static_cast<std::size_t>(in.gcount())));
-    }
+    bool PlyReader::startsWithMagic(std::string_view text) { return startsWithPlyMagic(text); }
 
-    TriangleMesh PlyReader::read(const std::string &path, const std::string &keyPath)
+    TriangleMesh PlyReader::parse(std::string_view text, const std::string &path, const std::string &keyPath,
+                                  const mesh_file::Budget &budget)
     {
         const Failure fail(path, keyPath);
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw ScenarioError("", keyPath + ".file", "cannot read mesh file '" + path + "'");
-        const std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         const Header header = HeaderParser(text, fail).parse();
-        BodyReader body(std::string_view(text).substr(header.bodyOffset), header.encoding, fail);
-        return MeshBuilder(body, fail).build(header.elements);
+        BodyReader body(text.substr(header.bodyOffset), header.encoding, fail);
+        return MeshBuilder(body, fail, budget, path, keyPath).build(header.elements);
     }
 }  // namespace flexroute

@@ -2,8 +2,11 @@
 #define FLEXROUTE_SCENARIOS_SRC_PLYREADER_H
 
 #include <string>
+#include <string_view>
 
 #include "flexroute/scenarios/TriangleMesh.h"
+
+#include "MeshFile.h"
 
 namespace flexroute
 {
@@ -19,16 +22,16 @@ namespace flexroute
     class PlyReader
     {
     public:
-        /** \brief True when \e path's extension is ".ply" (any case) or it starts with the magic
-            word "ply" (any case, as assimp takes it). */
-        static bool isPly(const std::string &path);
+        /** \brief True when \e text starts with the magic word "ply" (any case, as assimp takes it). */
+        static bool startsWithMagic(std::string_view text);
 
-        /** \brief The triangles of the PLY file \e path.
+        /** \brief The triangles of the PLY file \e text (read from \e path).
             \throws ScenarioError with key path \e keyPath + ".file" naming what is wrong: a header
             without end_header, an unknown format or type, a missing vertex element or
             coordinate, counts the file cannot hold, a truncated body, a number that does not parse,
-            a vertex index out of range. */
-        static TriangleMesh read(const std::string &path, const std::string &keyPath);
+            a vertex index out of range, or the caps of \e budget. */
+        static TriangleMesh parse(std::string_view text, const std::string &path, const std::string &keyPath,
+                                  const mesh_file::Budget &budget);
     };
 }  // namespace flexroute
 

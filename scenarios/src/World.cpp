@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -23,6 +24,8 @@ namespace flexroute
 {
     namespace
     {
+        static_assert(WorldOptions{}.maxMeshTriangles == kMaxMeshTriangles, "the documented default");
+
         constexpr double kSagittaFraction = 0.004;  // chord sagitta / tube radius
         constexpr double kCapsuleInflation = 1.005; // capsule radius / tube radius (sagitta + GJK margin)
 
@@ -336,7 +339,7 @@ namespace flexroute
             return best;
         }
 
-        LoadedMeshes createObstacles(const Scenario &scenario, int threads);
+        LoadedMeshes createObstacles(const Scenario &scenario, const WorldOptions &options, int threads);
         void buildMeshObstacles(const Scenario &scenario, LoadedMeshes &loaded, int threads);
         std::vector<const TriangleBvh *> sortObstacles();
         void chooseBounds(const Scenario &scenario);
@@ -348,7 +351,7 @@ namespace flexroute
     };
 
     /** Step 1a: the primitives, and the mesh files loaded in parallel. */
-    LoadedMeshes World::Impl::createObstacles(const Scenario &scenario, int threads)
+    LoadedMeshes World::Impl::createObstacles(const Scenario &scenario, const WorldOptions &options, int threads)
     {
         const auto stageStart = Clock::now();
         obstacles.resize(scenario.obstacles.size());
@@ -360,10 +363,50 @@ namespace flexroute
                 loaded.obstacles.push_back(i);
         }
         loaded.meshes.resize(loaded.obstacles.size());
-        detail::parallelJobs(loaded.obstacles.size(), threads, [&](std::size_t m) {
-            const ObstacleSpec &spec = scenario.obstacles[loaded.obstacles[m]];
-            loaded.meshes[m] = MeshLoader::load(std::get<MeshSpec>(spec.shape), spec.keyPath, scenario.sourceFile);
-        });
+        // In batches of one mesh per thread, each batch with what earlier batches left of the
+        // triangle limit: memory stays near the limit, and the mesh blamed for passing it is the
+        // first (in scenario order) whose triangles and all before it's exceed it, whatever the
+        // thread count.
+        std::size_t used = 0;
+        const auto batch = static_cast<std::size_t>(threads);
+        for (std::size_t first = 0; first < loaded.obstacles.size(); first += batch)
+        {
+            const std::size_t count = std::min(batch, loaded.obstacles.size() - first);
+            MeshLimits limits;
+            limits.maxTriangles = options.maxMeshTriangles - used;
+            limits.triangleLimit = options.maxMeshTriangles;
+            std::vector<std::size_t> read(count, 0);
+            std::vector<std::exception_ptr> failures(count);
+            detail::parallelJobs(count, threads, [&](std::size_t j) {
+                const ObstacleSpec &spec = scenario.obstacles[loaded.obstacles[first + j]];
+                try
+                {
+                    loaded.meshes[first + j] = MeshLoader::load(std::get<MeshSpec>(spec.shape), spec.keyPath,
+                                                                scenario.sourceFile, limits, &read[j]);
+                }
+                catch (...)
+                {
+                    failures[j] = std::current_exception();
+                }
+            });
+            for (std::size_t j = 0; j < count; ++j)
+            {
+                const ObstacleSpec &spec = scenario.obstacles[loaded.obstacles[first + j]];
+                const std::string &file = std::get<MeshSpec>(spec.shape).file;
+                try
+                {
+                    if (failures[j])
+                        std::rethrow_exception(failures[j]);
+                }
+                catch (const MeshTriangleLimitError &)
+                {
+                    throw MeshTriangleLimitError(spec.keyPath, file, options.maxMeshTriangles);
+                }
+                used += read[j];
+                if (used > options.maxMeshTriangles)
+                    throw MeshTriangleLimitError(spec.keyPath, file, options.maxMeshTriangles);
+            }
+        }
         timings.meshLoad = secondsSince(stageStart);
         return loaded;
     }
@@ -537,7 +580,7 @@ namespace flexroute
         report("load meshes", 0.0);
         try
         {
-            LoadedMeshes loaded = impl.createObstacles(scenario, threads);
+            LoadedMeshes loaded = impl.createObstacles(scenario, options, threads);
             report("distance hierarchy", 0.2);
             impl.buildMeshObstacles(scenario, loaded, threads);
         }

@@ -1,7 +1,8 @@
 // libFuzzer target: arbitrary bytes as a mesh file. MeshLoader only reads files, so each input is
-// written to a private temporary file; the first byte picks the extension (assimp chooses its
-// importer by extension first), the rest is the file. MeshLoader must return a mesh whose
-// triangles index existing, finite vertices, or throw ScenarioError.
+// written to a private temporary file; the first byte picks the extension (the loader chooses its
+// reader by extension: STL, OBJ, PLY, OFF, glTF, GLB; MeshFuzzInput.h), the rest is the file.
+// MeshLoader must return a mesh whose triangles index existing, finite vertices, or throw
+// ScenarioError.
 #include <cstddef>
 #include <cstdint>
 #include <cstdio>
@@ -14,16 +15,15 @@
 #include "flexroute/scenarios/MeshLoader.h"
 #include "flexroute/scenarios/ScenarioError.h"
 
+#include "MeshFuzzInput.h"
+
 namespace
 {
-    const char *const kExtensions[] = {".stl", ".obj", ".ply", ".off"};
-    constexpr std::size_t kExtensionCount = sizeof kExtensions / sizeof kExtensions[0];
-
-    std::string scratchPath(std::size_t extension)
+    std::string scratchPath(const char *extension)
     {
         const char *dir = std::getenv("TMPDIR");
         return std::string(dir != nullptr && *dir != '\0' ? dir : "/tmp") + "/flexroute-mesh-fuzz-" +
-               std::to_string(static_cast<long>(getpid())) + kExtensions[extension];
+               std::to_string(static_cast<long>(getpid())) + extension;
     }
 
     void checkMesh(const flexroute::TriangleMesh &mesh)
@@ -41,7 +41,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
 {
     if (size == 0)
         return 0;
-    const std::string path = scratchPath(data[0] % kExtensionCount);
+    const std::string path = scratchPath(flexroute::fuzzinput::meshExtension(data[0]));
     {
         std::ofstream out(path, std::ios::binary | std::ios::trunc);
         out.write(reinterpret_cast<const char *>(data + 1), static_cast<std::streamsize>(size - 1));

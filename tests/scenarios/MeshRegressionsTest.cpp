@@ -10,18 +10,19 @@
 #include "flexroute/scenarios/MeshLoader.h"
 #include "flexroute/scenarios/ScenarioError.h"
 
+#include "fuzz/MeshFuzzInput.h"
+
 namespace fs = std::filesystem;
 
 namespace
 {
-    /** The fuzzer's input layout: byte 0 picks the extension, the rest is the file. */
+    /** The fuzzer's input layout (fuzz/MeshFuzzInput.h): byte 0 picks the extension, the rest is the file. */
     fs::path materialise(const fs::path &input, const fs::path &directory)
     {
-        static const char *const kExtensions[] = {".stl", ".obj", ".ply", ".off"};
         std::ifstream in(input, std::ios::binary);
         const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
         const fs::path path = directory / (input.filename().string() +
-                                           kExtensions[static_cast<unsigned char>(bytes.at(0)) % 4]);
+                                           flexroute::fuzzinput::meshExtension(static_cast<unsigned char>(bytes.at(0))));
         std::ofstream(path, std::ios::binary) << bytes.substr(1);
         return path;
     }

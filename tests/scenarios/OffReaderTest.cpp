@@ -94,8 +94,11 @@ TEST(OffReader, MalformedFilesNameTheLineAndTheProblem)
     }
 }
 
-TEST(OffReader, OffContentIsRecognisedWhateverTheExtension)
+TEST(OffReader, OffContentIsReadOnlyUnderItsOwnExtension)
 {
-    const TriangleMesh mesh = kOff.read("tet-off.mesh", "OFF\n4 4 6\n" + kTetrahedron);
-    EXPECT_EQ(mesh.triangleCount(), 4u);
+    EXPECT_EQ(kOff.read("tet-upper.OFF", "OFF\n4 4 6\n" + kTetrahedron).triangleCount(), 4u);
+    EXPECT_NE(kOff.error("tet-off.mesh", "OFF\n4 4 6\n" + kTetrahedron).find("the format '.mesh' is not supported"),
+              std::string::npos);
+    EXPECT_NE(kOff.error("tet-off.stl", "OFF\n4 4 6\n" + kTetrahedron).find("is named STL but holds OFF content"),
+              std::string::npos);
 }

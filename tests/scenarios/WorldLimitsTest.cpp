@@ -152,3 +152,40 @@ TEST(WorldLimits, SubnormalRadiusOrGridSpacingStillPrepareAWorld)
         EXPECT_EQ(error.keyPath(), "start.position");
     }
 }
+
+TEST(WorldLimits, TheTriangleLimitNamesTheFirstMeshPastItWhateverTheThreads)
+{
+    // Four meshes of 2, 2, 3 and 2 triangles under a limit of 6: the third passes it (2 + 2 + 3).
+    Scenario s = portsOnTheXAxis();
+    const int counts[] = {2, 2, 3, 2};
+    for (int m = 0; m < 4; ++m)
+    {
+        std::vector<Vector3d> corners;
+        for (int t = 0; t < counts[m]; ++t)
+            for (const Vector3d &c : {Vector3d(0, 0, 0), Vector3d(1, 0, 0), Vector3d(0, 1, 0)})
+                corners.push_back(c + Vector3d(100 + 3 * t, 30, 10 * m));
+        const std::string path = scenariotest::tempPath("limits", "m" + std::to_string(m) + ".stl");
+        worldtest::writeBinaryStl(path, corners);
+        MeshSpec mesh;
+        mesh.file = path;
+        s.obstacles.push_back({mesh, "obstacles[" + std::to_string(m) + "].mesh"});
+    }
+    for (int threads : {1, 2, 3, 4})
+    {
+        WorldOptions options = smallField();
+        options.threads = threads;
+        options.maxMeshTriangles = 6;
+        try
+        {
+            World::build(s, options);
+            ADD_FAILURE() << "9 triangles passed a limit of 6";
+        }
+        catch (const ScenarioError &error)
+        {
+            EXPECT_EQ(error.keyPath(), "obstacles[2].mesh.file") << threads << " threads";
+            EXPECT_NE(std::string(error.what()).find("past 6 triangles, the limit of all meshes together"), std::string::npos);
+        }
+        options.maxMeshTriangles = 9;
+        EXPECT_EQ(World::build(s, options)->triangleCount(), 9u);
+    }
+}

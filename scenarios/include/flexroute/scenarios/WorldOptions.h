@@ -46,6 +46,9 @@ namespace flexroute
         /** \brief Largest FCL sub-model [triangles]; 0 = automatic: max(20000, total / (4 · threads)),
             so that a single huge mesh is still built on all threads. */
         std::size_t maxTrianglesPerModel{0};
+        /** \brief Most triangles all mesh files together may hold (MeshLimits; the scenario's
+            documented limit kMaxMeshTriangles by default). */
+        std::size_t maxMeshTriangles{10'000'000};
     };
 }  // namespace flexroute
 
