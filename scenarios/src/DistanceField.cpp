@@ -7,6 +7,7 @@
 #include "flexroute/common/Errors.h"
 
 #include "Parallel.h"
+#include "SolidBvh.h"
 
 namespace flexroute
 {
@@ -68,8 +69,9 @@ namespace flexroute
 
     DistanceField::DistanceField(const Eigen::AlignedBox3d &region, double cellSize, double cap,
                                  const std::vector<const Obstacle *> &solids,
-                                 const std::vector<const TriangleBvh *> &surfaces, int threads, std::size_t maxNodes)
-      : region_(region), h_(cellSize), cap_(cap)
+                                 const std::vector<const TriangleBvh *> &surfaces, int threads, std::size_t maxNodes,
+                                 const StopToken &stop)
+      : region_(region), h_(cellSize), cap_(cap), stop_(stop)
     {
         if (!std::isfinite(cellSize) || cellSize <= 0.0)
             throw InvalidArgument("DistanceField: cell size must be finite and > 0, got " + formatNumber(cellSize));
@@ -103,6 +105,12 @@ namespace flexroute
         errorBound_ = h_ * std::sqrt(3.0) + rounding;
     }
 
+    void DistanceField::poll() const
+    {
+        if (stop_.stopRequested())
+            throw Cancelled("DistanceField: stopped on request");
+    }
+
     void DistanceField::rasterizeSurfaces(const std::vector<const TriangleBvh *> &surfaces, int threads)
     {
         const double band = 0.5 * std::sqrt(3.0) * h_;
@@ -110,6 +118,8 @@ namespace flexroute
             for (const TriangleBvh *surface : surfaces)
                 for (std::size_t t = 0; t < surface->triangleCount(); ++t)
                 {
+                    if (t % 4096 == 0)
+                        poll();
                     const Eigen::Vector3d &a = surface->corner(t, 0), &b = surface->corner(t, 1), &c = surface->corner(t, 2);
                     const Eigen::Vector3d lo = (a.cwiseMin(b).cwiseMin(c) - origin_).array() - band;
                     const Eigen::Vector3d hi = (a.cwiseMax(b).cwiseMax(c) - origin_).array() + band;
@@ -161,6 +171,8 @@ namespace flexroute
                 std::vector<double> z;
                 for (std::size_t line = begin; line < end; ++line)
                 {
+                    if (line % 1024 == 0)
+                        poll();
                     const std::size_t base = start(line);
                     for (int q = 0; q < length; ++q)
                         in[q] = squared[base + q * stride];
@@ -192,19 +204,20 @@ namespace flexroute
         std::vector<Eigen::AlignedBox3d> boxes;
         for (const Obstacle *solid : solids)
             boxes.push_back(solid->boundingBox());
+        const detail::SolidBvh bvh(std::move(boxes));
         detail::parallelBlocks(static_cast<std::size_t>(n_[2]), threads, [&](std::size_t kBegin, std::size_t kEnd) {
             for (int k = static_cast<int>(kBegin); k < static_cast<int>(kEnd); ++k)
                 for (int j = 0; j < n_[1]; ++j)
+                {
+                    poll();
                     for (int i = 0; i < n_[0]; ++i)
                     {
                         const Eigen::Vector3d p = nodePosition(i, j, k);
                         float &slot = values_[index(i, j, k)];
-                        double best = slot;
-                        for (std::size_t s = 0; s < solids.size(); ++s)
-                            if (distanceToBox(boxes[s], p) < best)
-                                best = std::min(best, solids[s]->signedDistance(p));
+                        const double best = bvh.minimum(p, slot, [&](std::uint32_t s) { return solids[s]->signedDistance(p); });
                         slot = static_cast<float>(best);
                     }
+                }
         });
     }
 

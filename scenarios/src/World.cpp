@@ -19,6 +19,7 @@
 
 #include "MeshCollisionModels.h"
 #include "Parallel.h"
+#include "SolidBvh.h"
 
 namespace flexroute
 {
@@ -136,6 +137,7 @@ namespace flexroute
         std::vector<const Obstacle *> solids;
         std::vector<int> solidIndex;
         std::vector<Eigen::AlignedBox3d> solidBoxes;
+        detail::SolidBvh solidBvh;
         std::vector<const MeshObstacle *> meshes;
         std::vector<int> meshIndex;
         std::vector<Eigen::AlignedBox3d> meshBoxes;
@@ -145,11 +147,7 @@ namespace flexroute
 
         double solidDistance(const Eigen::Vector3d &p) const
         {
-            double best = kInfinity;
-            for (std::size_t s = 0; s < solids.size(); ++s)
-                if (distanceToBox(solidBoxes[s], p) < best)
-                    best = std::min(best, solids[s]->signedDistance(p));
-            return best;
+            return solidBvh.minimum(p, kInfinity, [&](std::uint32_t s) { return solids[s]->signedDistance(p); });
         }
 
         DistanceResult closest(const Eigen::Vector3d &p) const
@@ -166,8 +164,9 @@ namespace flexroute
                     best.obstacle = index;
                 }
             };
-            for (std::size_t s = 0; s < solids.size(); ++s)
-                consider(*solids[s], solidBoxes[s], solidIndex[s]);
+            const std::int64_t solid = solidBvh.closest(p, best, [&](std::uint32_t s) { return solids[s]->closest(p); });
+            if (solid >= 0)
+                best.obstacle = solidIndex[static_cast<std::size_t>(solid)];
             for (std::size_t m = 0; m < meshes.size(); ++m)
                 consider(*meshes[m], meshBoxes[m], meshIndex[m]);
             return best;
@@ -339,19 +338,21 @@ namespace flexroute
             return best;
         }
 
-        LoadedMeshes createObstacles(const Scenario &scenario, const WorldOptions &options, int threads);
+        LoadedMeshes createObstacles(const Scenario &scenario, const WorldOptions &options, int threads,
+                                     const StopToken &stop);
         void buildMeshObstacles(const Scenario &scenario, LoadedMeshes &loaded, int threads);
         std::vector<const TriangleBvh *> sortObstacles();
         void chooseBounds(const Scenario &scenario);
         void buildCollisionModels(const std::vector<const TriangleBvh *> &surfaces, const WorldOptions &options,
                                   int threads);
         void buildDistanceField(const Scenario &scenario, const std::vector<const TriangleBvh *> &surfaces,
-                                const WorldOptions &options, int threads);
+                                const WorldOptions &options, int threads, const StopToken &stop);
         void validatePort(const Scenario &scenario, const Pose &port, const char *key) const;
     };
 
     /** Step 1a: the primitives, and the mesh files loaded in parallel. */
-    LoadedMeshes World::Impl::createObstacles(const Scenario &scenario, const WorldOptions &options, int threads)
+    LoadedMeshes World::Impl::createObstacles(const Scenario &scenario, const WorldOptions &options, int threads,
+                                              const StopToken &stop)
     {
         const auto stageStart = Clock::now();
         obstacles.resize(scenario.obstacles.size());
@@ -371,6 +372,8 @@ namespace flexroute
         const auto batch = static_cast<std::size_t>(threads);
         for (std::size_t first = 0; first < loaded.obstacles.size(); first += batch)
         {
+            if (stop.stopRequested())
+                throw Cancelled("World::build: stopped on request");
             const std::size_t count = std::min(batch, loaded.obstacles.size() - first);
             MeshLimits limits;
             limits.maxTriangles = options.maxMeshTriangles - used;
@@ -454,6 +457,7 @@ namespace flexroute
                 triangles += mesh->bvh().triangleCount();
             }
         }
+        solidBvh = detail::SolidBvh(solidBoxes);
         return surfaces;
     }
 
@@ -498,7 +502,7 @@ namespace flexroute
     /** Step 4: the distance field over the bounds; an automatic cell grows by 1.25 until the grid
         fits WorldOptions::maxFieldNodes. */
     void World::Impl::buildDistanceField(const Scenario &scenario, const std::vector<const TriangleBvh *> &surfaces,
-                                         const WorldOptions &options, int threads)
+                                         const WorldOptions &options, int threads, const StopToken &stop)
     {
         const auto stageStart = Clock::now();
         const Component &component = scenario.component;
@@ -525,7 +529,7 @@ namespace flexroute
                 cell *= 1.25;
         }
         field = std::make_unique<DistanceField>(region, cell, capFor(cell), solids, surfaces, threads,
-                                                options.maxFieldNodes);
+                                                options.maxFieldNodes, stop);
         timings.distanceField = secondsSince(stageStart);
     }
 
@@ -564,10 +568,12 @@ namespace flexroute
     World::~World() = default;
 
     std::shared_ptr<const World> World::build(const Scenario &scenario, const WorldOptions &options,
-                                              const ProgressCallback &progress)
+                                              const ProgressCallback &progress, const StopToken &stop)
     {
         const auto start = Clock::now();
         auto report = [&](const char *stage, double fraction) {
+            if (stop.stopRequested())
+                throw Cancelled("World::build: stopped on request");
             if (progress)
                 progress(stage, fraction);
         };
@@ -580,7 +586,7 @@ namespace flexroute
         report("load meshes", 0.0);
         try
         {
-            LoadedMeshes loaded = impl.createObstacles(scenario, options, threads);
+            LoadedMeshes loaded = impl.createObstacles(scenario, options, threads, stop);
             report("distance hierarchy", 0.2);
             impl.buildMeshObstacles(scenario, loaded, threads);
         }
@@ -594,7 +600,8 @@ namespace flexroute
         report("collision models", 0.4);
         impl.buildCollisionModels(surfaces, options, threads);
         report("distance field", 0.7);
-        impl.buildDistanceField(scenario, surfaces, options, threads);
+        impl.buildDistanceField(scenario, surfaces, options, threads, stop);
+        report("ports", 0.95);
         impl.validatePort(scenario, scenario.start, "start.position");
         impl.validatePort(scenario, scenario.goal, "goal.position");
         impl.timings.total = secondsSince(start);

@@ -23,7 +23,7 @@ endforeach()
 # end with exit 130 within 2 s and leave the output directory as it was; --refine-time-limit ends
 # refinement with the documented status and a valid route.json; bad --threads / --refine-time-limit
 # values exit 2. One ctest per case (tests/cli/interrupt.py describes them).
-foreach(case IN ITEMS sigint-routing sigint-loop-route sigint-refinement sigterm refine-time-limit bad-options)
+foreach(case IN ITEMS sigint-routing sigint-loop-route sigint-refinement sigterm refine-time-limit bad-options sigint-world)
   add_test(NAME cli.limits.${case}
     COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/interrupt.py $<TARGET_FILE:flexroute>
             ${CMAKE_CURRENT_BINARY_DIR}/limits-${case} ${case})

@@ -164,6 +164,36 @@ def case_sigint_refinement(flexroute, workdir):
                 "sigint-refinement (existing directory)")
 
 
+def write_spheres(workdir, name, count):
+    """A scenario of \\e count random spheres in a 1 m cube: world preparation takes seconds."""
+    import random
+    rng = random.Random(20)
+    lines = ["format: flexroute-scenario/1", "name: spheres",
+             "component: {radius: 2, min_bend_radius: 10, min_straight_length: 4}",
+             "start: {position: [-10, -10, -10], direction: [1, 0, 0]}",
+             "goal: {position: [1010, 1010, 1010], direction: [1, 0, 0]}", "obstacles:"]
+    for _ in range(count):
+        lines.append("  - sphere: {center: [%d, %d, %d], radius: 1}" %
+                     (rng.randrange(1000), rng.randrange(1000), rng.randrange(1000)))
+    path = os.path.join(workdir, name)
+    with open(path, "w") as f:
+        f.write("\n".join(lines) + "\n")
+    return path
+
+
+def case_sigint_world(flexroute, workdir):
+    """SIGINT while the world is prepared (its distance field): exit 130, nothing written; also for validate."""
+    scenario = write_spheres(workdir, "spheres.yaml", 20000)
+    signal_case(flexroute, scenario, os.path.join(workdir, "out"), [], r"\] distance field", 0.1, signal.SIGINT,
+                "sigint-world", expect_not_seen=r"\] world ready")
+    run = Run([flexroute, "validate", scenario])
+    run.wait_for(r"\] distance field")
+    code, latency, out = run.interrupt(signal.SIGINT, 0.1)
+    print("sigint-world (validate): exit %d, latency %.3f s" % (code, latency))
+    if code != 130 or latency >= MAX_LATENCY or "valid scenario" in out:
+        fail("validate: exit %d after %.3f s, stdout %r" % (code, latency, out))
+
+
 def case_sigterm(flexroute, workdir):
     scenario = write_tori(workdir, "tori-400-ipopt.yaml", 400, "ipopt")
     signal_case(flexroute, scenario, os.path.join(workdir, "out"), [], r"\] refine: iteration 0", 1.0,
@@ -230,7 +260,8 @@ def case_bad_options(flexroute, workdir):
 
 CASES = {"sigint-routing": case_sigint_routing, "sigint-loop-route": case_sigint_loop_route,
          "sigint-refinement": case_sigint_refinement, "sigterm": case_sigterm,
-         "refine-time-limit": case_refine_time_limit, "bad-options": case_bad_options}
+         "refine-time-limit": case_refine_time_limit, "bad-options": case_bad_options,
+         "sigint-world": case_sigint_world}
 
 
 def main():

@@ -2,7 +2,9 @@
 // placed meshes beyond the 1e9 mm length limit, subnormal radii and grid spacings.
 
 #include <cmath>
+#include <atomic>
 #include <limits>
+#include <random>
 
 #include <gtest/gtest.h>
 
@@ -11,6 +13,8 @@
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/TriangleBvh.h"
 #include "flexroute/scenarios/World.h"
+#include "flexroute/common/Constants.h"
+#include "flexroute/common/Errors.h"
 
 #include "WorldTestGeometry.h"
 
@@ -188,4 +192,66 @@ TEST(WorldLimits, TheTriangleLimitNamesTheFirstMeshPastItWhateverTheThreads)
         options.maxMeshTriangles = 9;
         EXPECT_EQ(World::build(s, options)->triangleCount(), 9u);
     }
+}
+
+TEST(WorldLimits, ManySolidsAnswerExactlyAsBruteForce)
+{
+    // 3000 spheres and boxes (the solids' hierarchy) against a scan over closed forms.
+    Scenario s = portsOnTheXAxis();
+    s.bounds = Bounds{{-60, -60, -60}, {260, 60, 60}};
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> x(-50, 250), yz(-50, 50), r(0.2, 3.0);
+    std::vector<std::pair<Vector3d, double>> spheres;
+    while (spheres.size() < 3000)
+    {
+        const Vector3d c(x(rng), yz(rng), yz(rng));
+        const double radius = r(rng);
+        if ((c - s.start.position).norm() < radius + 3 || (c - s.goal.position).norm() < radius + 3)
+            continue;
+        spheres.emplace_back(c, radius);
+        s.obstacles.push_back({SphereSpec{c, radius}, "obstacles[" + std::to_string(spheres.size() - 1) + "].sphere"});
+    }
+    // Two identical spheres: ties go to the lower index, as the scan's did.
+    s.obstacles.push_back({SphereSpec{spheres[7].first, spheres[7].second}, "obstacles[3000].sphere"});
+    const auto world = World::build(s, smallField());
+    for (int i = 0; i < 3000; ++i)
+    {
+        const Vector3d p(x(rng), yz(rng), yz(rng));
+        double best = kInfinity;
+        int nearest = -1;
+        for (std::size_t k = 0; k < spheres.size(); ++k)
+        {
+            const double d = (p - spheres[k].first).norm() - spheres[k].second;
+            if (d < best)
+                best = d, nearest = static_cast<int>(k);
+        }
+        ASSERT_NEAR(world->distance(p), best, 1e-12) << p.transpose();
+        const DistanceResult closest = world->closest(p);
+        ASSERT_NEAR(closest.distance, best, 1e-12);
+        ASSERT_EQ(closest.obstacle, nearest) << p.transpose();
+    }
+    const Vector3d onTwin = spheres[7].first + Vector3d(spheres[7].second + 0.5, 0, 0);
+    EXPECT_EQ(world->closest(onTwin).obstacle, 7);
+}
+
+TEST(WorldLimits, BuildStopsWhenAsked)
+{
+    Scenario s = portsOnTheXAxis();
+    s.obstacles.push_back({SphereSpec{{100, 20, 0}, 5.0}, "obstacles[0].sphere"});
+    std::atomic<bool> cancel{true};
+    EXPECT_THROW(World::build(s, smallField(), {}, StopToken(&cancel)), Cancelled);
+    // Raised mid-way (at the distance field's progress report): the build stops there.
+    cancel = false;
+    std::vector<std::string> stages;
+    EXPECT_THROW(World::build(s, smallField(),
+                              [&](const std::string &stage, double) {
+                                  stages.push_back(stage);
+                                  if (stage == "distance field")
+                                      cancel = true;
+                              },
+                              StopToken(&cancel)),
+                 Cancelled);
+    EXPECT_EQ(stages.back(), "distance field");
+    cancel = false;
+    EXPECT_NO_THROW(World::build(s, smallField(), {}, StopToken(&cancel)));
 }

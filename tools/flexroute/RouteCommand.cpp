@@ -272,8 +272,14 @@ namespace flexroute::cli
             validateRoutingSettings(scenario);
             WorldOptions worldOptions;
             worldOptions.threads = limits.threads;
-            world = World::build(scenario, worldOptions,
-                                 [&](const std::string &stage, double done) { progress.fraction(stage, done); });
+            world = World::build(
+                scenario, worldOptions, [&](const std::string &stage, double done) { progress.fraction(stage, done); },
+                StopToken(&interrupted));
+        }
+        catch (const Cancelled &)
+        {
+            std::fprintf(stderr, "flexroute route: interrupted; nothing written\n");
+            return 130;
         }
         catch (const InvalidArgument &error)
         {

@@ -1,4 +1,6 @@
 // flexroute validate SCENARIO: the scenario checks alone (file rules, meshes, ports against the world).
+#include <atomic>
+#include <csignal>
 #include <cstdio>
 
 #include "Commands.h"
@@ -11,6 +13,13 @@
 namespace flexroute::cli
 {
     namespace po = boost::program_options;
+
+    namespace
+    {
+        std::atomic<bool> validateInterrupted{false};
+
+        extern "C" void onValidateInterrupt(int) { validateInterrupted.store(true); }
+    }  // namespace
 
     int runValidate(const std::vector<std::string> &args)
     {
@@ -25,13 +34,16 @@ namespace flexroute::cli
             return status;
 
         Progress progress((*variables)["quiet"].as<bool>());
+        std::signal(SIGINT, onValidateInterrupt);
+        std::signal(SIGTERM, onValidateInterrupt);
         const std::string path = (*variables)["scenario"].as<std::string>();
         try
         {
             progress.stage("reading", path);
             const Scenario scenario = readScenario(path);
-            const auto world = World::build(scenario, WorldOptions{},
-                                            [&](const std::string &stage, double done) { progress.fraction(stage, done); });
+            const auto world = World::build(
+                scenario, WorldOptions{}, [&](const std::string &stage, double done) { progress.fraction(stage, done); },
+                StopToken(&validateInterrupted));
             const Bounds &bounds = world->bounds();
             std::printf("%s: valid scenario '%s': %zu obstacles, %zu triangles, bounds [%g %g %g] .. [%g %g %g]\n",
                         path.c_str(), scenario.name.c_str(), scenario.obstacles.size(), world->triangleCount(),
@@ -43,6 +55,11 @@ namespace flexroute::cli
         {
             std::fprintf(stderr, "flexroute validate: %s\n", error.what());
             return kInvalidInput;
+        }
+        catch (const Cancelled &)
+        {
+            std::fprintf(stderr, "flexroute validate: interrupted\n");
+            return 130;
         }
     }
 }  // namespace flexroute::cli

@@ -15,6 +15,14 @@ namespace flexroute
         using std::invalid_argument::invalid_argument;
     };
 
+    /** \brief Thrown by a computation that stopped because its caller asked it to (a raised
+        cancellation flag, e.g. Ctrl-C): nothing it would have returned exists. */
+    class Cancelled : public std::runtime_error
+    {
+    public:
+        using std::runtime_error::runtime_error;
+    };
+
     /** \brief Formats a double for error messages with enough digits to tell values apart. */
     std::string formatNumber(double value);
 }  // namespace flexroute

@@ -10,6 +10,7 @@
 
 #include "flexroute/scenarios/Obstacle.h"
 #include "flexroute/scenarios/TriangleBvh.h"
+#include "flexroute/common/StopToken.h"
 
 namespace flexroute
 {
@@ -42,10 +43,11 @@ namespace flexroute
     public:
         /** \brief Builds the field. \e cellSize h > 0, \e cap > 0, \e threads >= 1.
             \throws InvalidArgument on a non-positive cell size or cap, a region that is empty or not
-            finite, or more than \e maxNodes nodes. */
+            finite, or more than \e maxNodes nodes. \throws Cancelled when \e stop asks to stop
+            (polled per slab and line of the grid). */
         DistanceField(const Eigen::AlignedBox3d &region, double cellSize, double cap,
                       const std::vector<const Obstacle *> &solids, const std::vector<const TriangleBvh *> &surfaces,
-                      int threads, std::size_t maxNodes = 64'000'000);
+                      int threads, std::size_t maxNodes = 64'000'000, const StopToken &stop = {});
 
         /** \brief Trilinear value at \e p; meaningful (within errorBound()) for p in region(). Points
             outside the grid are clamped onto it. */
@@ -74,6 +76,8 @@ namespace flexroute
             return (static_cast<std::size_t>(k) * n_[1] + j) * n_[0] + i;
         }
         void rasterizeSurfaces(const std::vector<const TriangleBvh *> &surfaces, int threads);
+        /** \throws Cancelled when stop_ asks to stop. */
+        void poll() const;
         /** The node index range [from, to] per axis inside the grid of the box [lo, hi] (relative to
             origin_); false when the box misses the grid or is not finite. */
         bool nodeRange(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi, int from[3], int to[3]) const;
@@ -87,6 +91,7 @@ namespace flexroute
         double errorBound_{0.0};
         std::array<int, 3> n_{};
         std::vector<float> values_;
+        StopToken stop_;
     };
 }  // namespace flexroute
 

@@ -10,6 +10,7 @@
 #include "flexroute/scenarios/Obstacle.h"
 #include "flexroute/scenarios/Scenario.h"
 #include "flexroute/scenarios/WorldOptions.h"
+#include "flexroute/common/StopToken.h"
 #include "flexroute/geometry/ConstructionSegment.h"
 #include "flexroute/geometry/CurvePiece.h"
 #include "flexroute/geometry/Route.h"
@@ -65,9 +66,12 @@ namespace flexroute
             bounds; `start.position` / `goal.position` for a port outside the bounds or a port whose
             cross-section (disc of the component radius, without clearance, normal to the port
             direction) comes within radius/32 of an obstacle (the message names the obstacle).
-            \throws InvalidArgument on bad options (negative cell size...). */
+            \throws InvalidArgument on bad options (negative cell size...).
+            \throws Cancelled when \e stop asks to stop (its flag or its deadline): each phase polls
+            it, and so do the distance field's slabs and lines, so a build stops within a fraction
+            of a second. */
         static std::shared_ptr<const World> build(const Scenario &scenario, const WorldOptions &options = {},
-                                                  const ProgressCallback &progress = {});
+                                                  const ProgressCallback &progress = {}, const StopToken &stop = {});
         ~World();
         World(const World &) = delete;
         World &operator=(const World &) = delete;

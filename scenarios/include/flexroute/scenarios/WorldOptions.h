@@ -24,7 +24,7 @@ namespace flexroute
     };
 
     /** \brief Reports preparation progress: \e stage ("load meshes", "distance hierarchy",
-        "collision models", "distance field", "done") and the overall fraction in [0, 1]. Called
+        "collision models", "distance field", "ports", "done") and the overall fraction in [0, 1]. Called
         from the thread that calls World::build, never concurrently. */
     using ProgressCallback = std::function<void(const std::string &stage, double fraction)>;
 
