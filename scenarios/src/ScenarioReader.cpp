@@ -473,6 +473,10 @@ namespace flexroute
             if (!error)
                 file = absolute.lexically_normal();
             const fs::file_status status = fs::status(file, error);
+            if (error == std::errc::too_many_symbolic_link_levels)
+                context.fail(path, "mesh file is a loop of symbolic links: " + file.string(), node);
+            if (!error && !fs::exists(status) && fs::is_symlink(fs::symlink_status(file, error)))
+                context.fail(path, "mesh file is a dangling symbolic link: " + file.string(), node);
             if (error || !fs::exists(status))
                 context.fail(path, "mesh file not found: " + file.string(), node);
             if (!fs::is_regular_file(status))

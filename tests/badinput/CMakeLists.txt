@@ -47,4 +47,32 @@ if(TARGET flexroute)
         -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBadInput.cmake)
     set_tests_properties(badinput.${case_file} PROPERTIES TIMEOUT 30 LABELS badinput)
   endforeach()
+
+  # Cases generated at test time (generated.tsv; generate.py writes them into the build tree).
+  set(generated_dir ${CMAKE_CURRENT_BINARY_DIR}/generated)
+  add_test(NAME badinput.generate COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/generate.py ${generated_dir})
+  set_tests_properties(badinput.generate PROPERTIES FIXTURES_SETUP badinput_generated LABELS badinput)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/generated.tsv)
+  file(STRINGS ${CMAKE_CURRENT_SOURCE_DIR}/generated.tsv generated_lines)
+  foreach(line IN LISTS generated_lines)
+    if(line MATCHES "^#" OR line STREQUAL "")
+      continue()
+    endif()
+    string(REPLACE "\t" ";" fields "${line}")
+    list(GET fields 0 case_file)
+    list(GET fields 1 expected_exit)
+    list(GET fields 3 expected_message)
+    string(MAKE_C_IDENTIFIER "${case_file}" case_id)
+    add_test(NAME badinput.generated.${case_file}
+      COMMAND ${CMAKE_COMMAND}
+        -DFLEXROUTE=$<TARGET_FILE:flexroute>
+        -DSCENARIO=${generated_dir}/${case_file}
+        -DEXPECTED_EXIT=${expected_exit}
+        -DEXPECTED_MESSAGE=${expected_message}
+        -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/generated_${case_id}
+        -DTIME_LIMIT=${time_limit}
+        -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBadInput.cmake)
+    set_tests_properties(badinput.generated.${case_file} PROPERTIES TIMEOUT 30 LABELS badinput
+                         FIXTURES_REQUIRED badinput_generated)
+  endforeach()
 endif()
