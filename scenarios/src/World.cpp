@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <chrono>
+#include <exception>
 #include <cmath>
 #include <limits>
 #include <thread>
@@ -18,11 +19,14 @@
 
 #include "MeshCollisionModels.h"
 #include "Parallel.h"
+#include "SolidBvh.h"
 
 namespace flexroute
 {
     namespace
     {
+        static_assert(WorldOptions{}.maxMeshTriangles == kMaxMeshTriangles, "the documented default");
+
         constexpr double kSagittaFraction = 0.004;  // chord sagitta / tube radius
         constexpr double kCapsuleInflation = 1.005; // capsule radius / tube radius (sagitta + GJK margin)
 
@@ -133,6 +137,7 @@ namespace flexroute
         std::vector<const Obstacle *> solids;
         std::vector<int> solidIndex;
         std::vector<Eigen::AlignedBox3d> solidBoxes;
+        detail::SolidBvh solidBvh;
         std::vector<const MeshObstacle *> meshes;
         std::vector<int> meshIndex;
         std::vector<Eigen::AlignedBox3d> meshBoxes;
@@ -142,11 +147,7 @@ namespace flexroute
 
         double solidDistance(const Eigen::Vector3d &p) const
         {
-            double best = kInfinity;
-            for (std::size_t s = 0; s < solids.size(); ++s)
-                if (distanceToBox(solidBoxes[s], p) < best)
-                    best = std::min(best, solids[s]->signedDistance(p));
-            return best;
+            return solidBvh.minimum(p, kInfinity, [&](std::uint32_t s) { return solids[s]->signedDistance(p); });
         }
 
         DistanceResult closest(const Eigen::Vector3d &p) const
@@ -163,8 +164,9 @@ namespace flexroute
                     best.obstacle = index;
                 }
             };
-            for (std::size_t s = 0; s < solids.size(); ++s)
-                consider(*solids[s], solidBoxes[s], solidIndex[s]);
+            const std::int64_t solid = solidBvh.closest(p, best, [&](std::uint32_t s) { return solids[s]->closest(p); });
+            if (solid >= 0)
+                best.obstacle = solidIndex[static_cast<std::size_t>(solid)];
             for (std::size_t m = 0; m < meshes.size(); ++m)
                 consider(*meshes[m], meshBoxes[m], meshIndex[m]);
             return best;
@@ -336,19 +338,21 @@ namespace flexroute
             return best;
         }
 
-        LoadedMeshes createObstacles(const Scenario &scenario, int threads);
+        LoadedMeshes createObstacles(const Scenario &scenario, const WorldOptions &options, int threads,
+                                     const StopToken &stop);
         void buildMeshObstacles(const Scenario &scenario, LoadedMeshes &loaded, int threads);
         std::vector<const TriangleBvh *> sortObstacles();
         void chooseBounds(const Scenario &scenario);
         void buildCollisionModels(const std::vector<const TriangleBvh *> &surfaces, const WorldOptions &options,
                                   int threads);
         void buildDistanceField(const Scenario &scenario, const std::vector<const TriangleBvh *> &surfaces,
-                                const WorldOptions &options, int threads);
+                                const WorldOptions &options, int threads, const StopToken &stop);
         void validatePort(const Scenario &scenario, const Pose &port, const char *key) const;
     };
 
     /** Step 1a: the primitives, and the mesh files loaded in parallel. */
-    LoadedMeshes World::Impl::createObstacles(const Scenario &scenario, int threads)
+    LoadedMeshes World::Impl::createObstacles(const Scenario &scenario, const WorldOptions &options, int threads,
+                                              const StopToken &stop)
     {
         const auto stageStart = Clock::now();
         obstacles.resize(scenario.obstacles.size());
@@ -360,10 +364,52 @@ namespace flexroute
                 loaded.obstacles.push_back(i);
         }
         loaded.meshes.resize(loaded.obstacles.size());
-        detail::parallelJobs(loaded.obstacles.size(), threads, [&](std::size_t m) {
-            const ObstacleSpec &spec = scenario.obstacles[loaded.obstacles[m]];
-            loaded.meshes[m] = MeshLoader::load(std::get<MeshSpec>(spec.shape), spec.keyPath, scenario.sourceFile);
-        });
+        // In batches of one mesh per thread, each batch with what earlier batches left of the
+        // triangle limit: memory stays near the limit, and the mesh blamed for passing it is the
+        // first (in scenario order) whose triangles and all before it's exceed it, whatever the
+        // thread count.
+        std::size_t used = 0;
+        const auto batch = static_cast<std::size_t>(threads);
+        for (std::size_t first = 0; first < loaded.obstacles.size(); first += batch)
+        {
+            if (stop.stopRequested())
+                throw Cancelled("World::build: stopped on request");
+            const std::size_t count = std::min(batch, loaded.obstacles.size() - first);
+            MeshLimits limits;
+            limits.maxTriangles = options.maxMeshTriangles - used;
+            limits.triangleLimit = options.maxMeshTriangles;
+            std::vector<std::size_t> read(count, 0);
+            std::vector<std::exception_ptr> failures(count);
+            detail::parallelJobs(count, threads, [&](std::size_t j) {
+                const ObstacleSpec &spec = scenario.obstacles[loaded.obstacles[first + j]];
+                try
+                {
+                    loaded.meshes[first + j] = MeshLoader::load(std::get<MeshSpec>(spec.shape), spec.keyPath,
+                                                                scenario.sourceFile, limits, &read[j]);
+                }
+                catch (...)
+                {
+                    failures[j] = std::current_exception();
+                }
+            });
+            for (std::size_t j = 0; j < count; ++j)
+            {
+                const ObstacleSpec &spec = scenario.obstacles[loaded.obstacles[first + j]];
+                const std::string &file = std::get<MeshSpec>(spec.shape).file;
+                try
+                {
+                    if (failures[j])
+                        std::rethrow_exception(failures[j]);
+                }
+                catch (const MeshTriangleLimitError &)
+                {
+                    throw MeshTriangleLimitError(spec.keyPath, file, options.maxMeshTriangles);
+                }
+                used += read[j];
+                if (used > options.maxMeshTriangles)
+                    throw MeshTriangleLimitError(spec.keyPath, file, options.maxMeshTriangles);
+            }
+        }
         timings.meshLoad = secondsSince(stageStart);
         return loaded;
     }
@@ -411,6 +457,7 @@ namespace flexroute
                 triangles += mesh->bvh().triangleCount();
             }
         }
+        solidBvh = detail::SolidBvh(solidBoxes);
         return surfaces;
     }
 
@@ -455,7 +502,7 @@ namespace flexroute
     /** Step 4: the distance field over the bounds; an automatic cell grows by 1.25 until the grid
         fits WorldOptions::maxFieldNodes. */
     void World::Impl::buildDistanceField(const Scenario &scenario, const std::vector<const TriangleBvh *> &surfaces,
-                                         const WorldOptions &options, int threads)
+                                         const WorldOptions &options, int threads, const StopToken &stop)
     {
         const auto stageStart = Clock::now();
         const Component &component = scenario.component;
@@ -472,10 +519,17 @@ namespace flexroute
                    (std::ceil((region.sizes().z() + pad) / h) + 1);
         };
         if (options.fieldCellSize <= 0.0)
+        {
+            // The grid holds at least volume / h^3 nodes, so no cell below that root fits: start
+            // there. Growing a tiny cell instead may never end (a subnormal times 1.25 rounds back
+            // to itself: component.radius 5e-324 hung here).
+            const double volume = region.sizes().prod();
+            cell = std::max(cell, std::cbrt(volume / static_cast<double>(options.maxFieldNodes)));
             while (nodesFor(cell) > static_cast<double>(options.maxFieldNodes))
                 cell *= 1.25;
+        }
         field = std::make_unique<DistanceField>(region, cell, capFor(cell), solids, surfaces, threads,
-                                                options.maxFieldNodes);
+                                                options.maxFieldNodes, stop);
         timings.distanceField = secondsSince(stageStart);
     }
 
@@ -488,15 +542,15 @@ namespace flexroute
         // Samples of the cross-section disc, at most r/16 apart: every disc point lies within
         // r/16/sqrt(2) of one, so a disc touching an obstacle has a sample with d <= that.
         const double r = scenario.component.radius;
-        const double spacing = r / 16.0;
-        const double cover = spacing / std::sqrt(2.0);
+        const double cover = r / 16.0 / std::sqrt(2.0);
         const Eigen::Vector3d n = port.direction.normalized();
         const Eigen::Vector3d u = (std::abs(n.x()) < 0.9 ? Eigen::Vector3d::UnitX() : Eigen::Vector3d::UnitY()).cross(n).normalized();
         const Eigen::Vector3d v = n.cross(u);
         for (int ring = 0; ring <= 16; ++ring)
         {
             const double rho = r * ring / 16.0;
-            const int samples = std::max(1, static_cast<int>(std::ceil(2.0 * M_PI * rho / spacing)));
+            // 2 pi rho / (r / 16) samples, counted from the ring index: r / 16 may underflow to 0.
+            const int samples = std::max(1, static_cast<int>(std::ceil(2.0 * M_PI * ring)));
             for (int k = 0; k < samples; ++k)
             {
                 const double angle = 2.0 * M_PI * k / samples;
@@ -514,10 +568,12 @@ namespace flexroute
     World::~World() = default;
 
     std::shared_ptr<const World> World::build(const Scenario &scenario, const WorldOptions &options,
-                                              const ProgressCallback &progress)
+                                              const ProgressCallback &progress, const StopToken &stop)
     {
         const auto start = Clock::now();
         auto report = [&](const char *stage, double fraction) {
+            if (stop.stopRequested())
+                throw Cancelled("World::build: stopped on request");
             if (progress)
                 progress(stage, fraction);
         };
@@ -530,7 +586,7 @@ namespace flexroute
         report("load meshes", 0.0);
         try
         {
-            LoadedMeshes loaded = impl.createObstacles(scenario, threads);
+            LoadedMeshes loaded = impl.createObstacles(scenario, options, threads, stop);
             report("distance hierarchy", 0.2);
             impl.buildMeshObstacles(scenario, loaded, threads);
         }
@@ -544,7 +600,8 @@ namespace flexroute
         report("collision models", 0.4);
         impl.buildCollisionModels(surfaces, options, threads);
         report("distance field", 0.7);
-        impl.buildDistanceField(scenario, surfaces, options, threads);
+        impl.buildDistanceField(scenario, surfaces, options, threads, stop);
+        report("ports", 0.95);
         impl.validatePort(scenario, scenario.start, "start.position");
         impl.validatePort(scenario, scenario.goal, "goal.position");
         impl.timings.total = secondsSince(start);
