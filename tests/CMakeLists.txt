@@ -20,6 +20,7 @@ endfunction()
 # support headers as "<folder>/<Name>TestSupport.h".
 flexroute_test_folder(geometry flexroute::geometry)
 flexroute_test_folder(statespace flexroute::statespace)
+flexroute_test_folder(materials flexroute::materials)
 flexroute_test_folder(scenarios flexroute::scenarios fcl assimp::assimp)
 flexroute_test_folder(planners flexroute::planners)
 flexroute_test_folder(rod flexroute::rod)
