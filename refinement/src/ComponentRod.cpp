@@ -15,7 +15,7 @@ namespace flexroute
         properties.axialStiffness = material.axialStiffness;
         properties.shearStiffness = material.shearStiffness;
         properties.massPerLength = material.massPerLength;
-        properties.radius = component.radius * 1.0e-3;  // mm -> m
+        properties.radius = component.radius;  // mm
         properties.validate();
         return properties;
     }

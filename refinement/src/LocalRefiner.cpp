@@ -13,7 +13,7 @@ namespace flexroute
 {
     namespace
     {
-        constexpr double kMillimetresPerMetre = 1000.0;
+        constexpr double kJoulesPerNewtonMillimetre = 1.0e-3;  // the rod's energies are in N mm
         // Gravity mismatch of an archived state counts like this many scaled design units per unit of
         // gravity factor when looking for the nearest warm start.
         constexpr double kGravityDistanceWeight = 10.0;
@@ -161,7 +161,7 @@ namespace flexroute
 
     Eigen::VectorXd LocalRefiner::constraintValues(const RodResults &results, double gravityFactor) const
     {
-        const double radius = rod_.radius() * kMillimetresPerMetre;
+        const double radius = rod_.radius();  // [mm]
         // At full gravity ask a hair more than r_min: Ipopt may end 1e-8 outside its constraints.
         const double slack = gravityFactor < 1.0 ? options_.bendRadiusSlack : -kStrictBendMargin;
         const double bendLimit = options_.minBendRadius * (1.0 - slack);
@@ -314,7 +314,7 @@ namespace flexroute
         c.parts = evaluation.parts;
         c.minClearance = evaluation.results.minClearance;
         c.minBendRadius = evaluation.results.minBendRadius;
-        c.contactEnergy = evaluation.results.contactEnergy;
+        c.contactEnergy = kJoulesPerNewtonMillimetre * evaluation.results.contactEnergy;
         c.feasible = c.minClearance >= 0.0 && c.minBendRadius >= options_.minBendRadius;
         return c;
     }

@@ -8,35 +8,21 @@
 
 namespace flexroute
 {
-    BandedHessian::BandedHessian(int blocks, int blockBandwidth) : blocks_(blocks), blockBandwidth_(blockBandwidth)
+    BandedHessian::BandedHessian(int blocks, int blockBandwidth)
+      : blocks_(blocks), blockBandwidth_(blockBandwidth), bandwidth_(3 * blockBandwidth + 2)
     {
         if (blocks < 1 || blockBandwidth < 0)
             throw InvalidArgument("banded Hessian with " + std::to_string(blocks) + " blocks and bandwidth " +
                                   std::to_string(blockBandwidth));
-        const int n = size();
-        matrix_.resize(n, n);
-        std::vector<int> columnSizes(n);
-        for (int column = 0; column < n; ++column)
-        {
-            const int lastRow = 3 * std::min(blocks_ - 1, column / 3 + blockBandwidth_) + 2;
-            columnSizes[column] = lastRow - column + 1;
-        }
-        matrix_.reserve(columnSizes);
-        for (int column = 0; column < n; ++column)
-            for (int row = column; row < column + columnSizes[column]; ++row)
-                matrix_.insert(row, column) = 0.0;
-        matrix_.makeCompressed();
+        band_.assign(static_cast<std::size_t>(size()) * (bandwidth_ + 1), 0.0);
     }
 
-    void BandedHessian::setZero()
-    {
-        std::fill(matrix_.valuePtr(), matrix_.valuePtr() + matrix_.nonZeros(), 0.0);
-    }
+    void BandedHessian::setZero() { std::fill(band_.begin(), band_.end(), 0.0); }
 
     double &BandedHessian::at(int row, int col)
     {
-        assert(row >= col && row / 3 - col / 3 <= blockBandwidth_);
-        return matrix_.valuePtr()[matrix_.outerIndexPtr()[col] + (row - col)];
+        assert(row >= col && row / 3 - col / 3 <= blockBandwidth_ && row < size());
+        return band_[static_cast<std::size_t>(col) * (bandwidth_ + 1) + (row - col)];
     }
 
     void BandedHessian::addBlock(int row, int col, const Eigen::Matrix3d &m)
@@ -58,18 +44,58 @@ namespace flexroute
                 at(3 * row + a, 3 * col + b) += m(a, b);
     }
 
-    void BandedHessian::addDiagonal(int index, double value) { at(index, index) += value; }
-
-    double BandedHessian::diagonal(int index) const
+    void BandedHessian::isolate(int index, double diagonalValue)
     {
-        return matrix_.valuePtr()[matrix_.outerIndexPtr()[index]];
+        const int first = std::max(0, index - bandwidth_);
+        const int last = std::min(size() - 1, index + bandwidth_);
+        for (int col = first; col < index; ++col)
+            at(index, col) = 0.0;
+        for (int row = index + 1; row <= last; ++row)
+            at(row, index) = 0.0;
+        at(index, index) = diagonalValue;
+    }
+
+    Eigen::VectorXd BandedHessian::multiply(const Eigen::VectorXd &x) const
+    {
+        const int n = size();
+        Eigen::VectorXd y = Eigen::VectorXd::Zero(n);
+        for (int col = 0; col < n; ++col)
+        {
+            const double *column = &band_[static_cast<std::size_t>(col) * (bandwidth_ + 1)];
+            y[col] += column[0] * x[col];
+            const int last = std::min(n - 1, col + bandwidth_);
+            for (int row = col + 1; row <= last; ++row)
+            {
+                y[row] += column[row - col] * x[col];
+                y[col] += column[row - col] * x[row];
+            }
+        }
+        return y;
+    }
+
+    Eigen::SparseMatrix<double> BandedHessian::lower() const
+    {
+        const int n = size();
+        std::vector<Eigen::Triplet<double>> entries;
+        for (int col = 0; col < n; ++col)
+            for (int row = col; row <= std::min(n - 1, col + bandwidth_); ++row)
+                if (row / 3 - col / 3 <= blockBandwidth_)
+                    entries.emplace_back(row, col, lowerEntry(row, col));
+        Eigen::SparseMatrix<double> matrix(n, n);
+        matrix.setFromTriplets(entries.begin(), entries.end());
+        return matrix;
     }
 
     Eigen::MatrixXd BandedHessian::toDense() const
     {
-        const Eigen::MatrixXd lowerPart = Eigen::MatrixXd(matrix_);
-        Eigen::MatrixXd dense = lowerPart + lowerPart.transpose();
-        dense.diagonal() -= lowerPart.diagonal();
+        const int n = size();
+        Eigen::MatrixXd dense = Eigen::MatrixXd::Zero(n, n);
+        for (int col = 0; col < n; ++col)
+            for (int row = col; row <= std::min(n - 1, col + bandwidth_); ++row)
+            {
+                dense(row, col) = lowerEntry(row, col);
+                dense(col, row) = dense(row, col);
+            }
         return dense;
     }
 }  // namespace flexroute

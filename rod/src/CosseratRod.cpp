@@ -13,8 +13,18 @@ namespace flexroute
 {
     namespace
     {
-        constexpr double kMillimetre = 1.0e-3;  // m per mm
         constexpr double kStandardGravity = 9.81;
+        constexpr double kMetresPerMillimetre = 1.0e-3;
+        // K^C [N/m^2.5] → [N mm / (mm · mm^2.5)]: energy per length [N] = K d^2.5 with d in m, = 1e-7.5 K d^2.5 with d in mm.
+        const double kContactToMillimetre = std::pow(10.0, -7.5);
+        // Step of the central difference that gives a node moment's Hessian from its analytic gradient.
+        constexpr double kMomentDifferenceStep = 1e-5;
+        // Turning a span's edges to close its gap: a few Gauss–Newton iterations, each turning an edge
+        // by at most this much; the regularisation (relative to the trace) keeps a straight span from
+        // asking for huge turns along its own direction (it cannot close there: that is stretch).
+        constexpr int kCloseIterations = 3;
+        constexpr double kMaxCloseTurn = 0.3;
+        constexpr double kCloseRegularisation = 1e-2;
 
         using rotation::skew;
 
@@ -69,6 +79,22 @@ namespace flexroute
             return term;
         }
 
+        /** Rotation vector ψ of frame \e p from its reference \e reference (world frame), and whether |ψ| < π. */
+        bool rotationFrom(const Eigen::Quaterniond &p, const Eigen::Quaterniond &reference, Eigen::Vector3d &psi)
+        {
+            psi = rotation::log(p * reference.conjugate());
+            return psi.norm() < kPi - 1e-6;
+        }
+
+        /** Body-frame gradient of −Mᵀψ(p) (ψ from \e reference): −Rᵀ J_l(ψ)⁻ᵀ M. */
+        Eigen::Vector3d momentGradient(const Eigen::Quaterniond &p, const Eigen::Quaterniond &reference,
+                                       const Eigen::Vector3d &moment)
+        {
+            Eigen::Vector3d psi;
+            rotationFrom(p, reference, psi);
+            return -(p.toRotationMatrix().transpose() * (rotation::leftJacobianInverse(psi).transpose() * moment));
+        }
+
         void addTo(Eigen::VectorXd *gradient, int block, const Eigen::Vector3d &g)
         {
             if (gradient && block >= 0)
@@ -86,6 +112,19 @@ namespace flexroute
             if (!std::isfinite(value))
                 throw InvalidArgument(std::string(name) + " " + formatNumber(value) + " must be finite");
         }
+
+        void requireUnitFrame(const Eigen::Quaterniond &frame, const char *name)
+        {
+            const double norm = frame.norm();
+            if (!std::isfinite(norm) || std::abs(norm - 1.0) > 1e-6)
+                throw InvalidArgument(std::string(name) + " frame quaternion has norm " + formatNumber(norm) +
+                                      ", must be unit length");
+        }
+
+        Eigen::Quaterniond aboutTangent(double angle)
+        {
+            return Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()));
+        }
     }  // namespace
 
     CosseratRod::CosseratRod(const CenterLine &centerLine, const RodProperties &properties, bool preformed)
@@ -95,20 +134,28 @@ namespace flexroute
         properties_.validate();
         buildRest(centerLine, preformed);
         resolveStiffness();
+        clampPosition_[0] = centerNodes_.front();
+        clampPosition_[1] = centerNodes_.back();
+        clampBase_[0] = portFrame_[0];
+        clampBase_[1] = portFrame_[1];
+        holdOfNode_.assign(nodeCount(), -1);
+        buildBlocks();
         state_ = initialState();
     }
 
     void CosseratRod::buildRest(const CenterLine &centerLine, bool preformed)
     {
+        preformed_ = preformed;
         const int n = static_cast<int>(centerLine.nodes.size()) - 1;
-        for (const Eigen::Vector3d &node : centerLine.nodes)
-            centerNodes_.push_back(kMillimetre * node);
+        centerNodes_ = centerLine.nodes;
         const double total = centerLine.length();
         for (int j = 0; j < n; ++j)
         {
-            restLength0_.push_back(kMillimetre * (centerLine.arcLength[j + 1] - centerLine.arcLength[j]));
+            restLength0_.push_back(centerLine.arcLength[j + 1] - centerLine.arcLength[j]);
             midArcLength_.push_back(0.5 * (centerLine.arcLength[j + 1] + centerLine.arcLength[j]) / total);
         }
+        for (int i = 0; i <= n; ++i)
+            nodeArcLength_.push_back(centerLine.arcLength[i] / total);
         // Rotation-minimising frames: transport the start port frame along the chords.
         portFrame_[0] = rotation::frameFromTangent(centerLine.startTangent);
         Eigen::Vector3d tangent = centerLine.startTangent;
@@ -143,47 +190,269 @@ namespace flexroute
     void CosseratRod::resolveStiffness()
     {
         const double ei = properties_.bendingStiffness;
-        const double shortest = *std::min_element(restLength0_.begin(), restLength0_.end());
-        const double cap = properties_.axialCapFactor * ei / (shortest * shortest);
-        const double ea = properties_.axialStiffness ? std::min(*properties_.axialStiffness, cap) : cap;
-        const double ga = properties_.shearStiffness ? std::min(*properties_.shearStiffness, cap) : cap;
+        const double ea = properties_.effectiveAxialStiffness();
+        const double ga = properties_.effectiveShearStiffness();
         stiffnessGamma_ = Eigen::Vector3d(ga, ga, ea);
-        stiffnessOmega_ = Eigen::Vector3d(ei, ei, properties_.effectiveTorsionalStiffness());
+        stiffnessOmega_ = Eigen::Vector3d(ei, ei, properties_.effectiveTorsionalStiffness()) / kSquareMetresPerSquareMillimetre;
         radius_ = properties_.radius;
         if (properties_.contactStiffness)
             contactStiffness_ = *properties_.contactStiffness;
         else
         {
-            const double length = restLength();
+            const double length = kMetresPerMillimetre * restLength();
             const double loadPerLength =
                 std::max(properties_.massPerLength * kStandardGravity, ei / (length * length * length));
-            contactStiffness_ = loadPerLength / (2.5 * std::pow(0.01 * radius_, 1.5));
+            contactStiffness_ = loadPerLength / (2.5 * std::pow(0.01 * kMetresPerMillimetre * radius_, 1.5));
+        }
+        contactScale_ = contactStiffness_ * kContactToMillimetre;
+    }
+
+    bool CosseratRod::holdsPosition(int node) const
+    {
+        if (node == 0 && clamped_[0])
+            return true;
+        if (node == elementCount() && clamped_[1])
+            return true;
+        return holdOfNode_[node] >= 0;
+    }
+
+    bool CosseratRod::holdsAnyPosition() const { return clamped_[0] || clamped_[1] || !holds_.empty(); }
+
+    void CosseratRod::buildBlocks()
+    {
+        const int n = elementCount();
+        blockOfNode_.assign(n + 1, -1);
+        blockOfEdge_.assign(n, -1);
+        positionSlotOfNode_.assign(n + 1, -1);
+        blockKind_.clear();
+        blockLength0_.clear();
+        positionBlocks_.clear();
+        positionNodes_.clear();
+        auto dual0 = [&](int node) {
+            if (node == 0)
+                return 0.5 * restLength0_[0];
+            if (node == n)
+                return 0.5 * restLength0_[n - 1];
+            return 0.5 * (restLength0_[node - 1] + restLength0_[node]);
+        };
+        for (int node = 0; node <= n; ++node)
+        {
+            const int hold = holdOfNode_[node];
+            if (hold >= 0 && holds_[hold].hold == ClampHold::Pivot)
+            {
+                blockOfNode_[node] = freeBlockCount();
+                blockKind_.push_back(BlockKind::Pivot);
+                blockLength0_.push_back(dual0(node));
+            }
+            else if (!holdsPosition(node))
+            {
+                blockOfNode_[node] = freeBlockCount();
+                positionSlotOfNode_[node] = positionBlockCount();
+                positionBlocks_.push_back(freeBlockCount());
+                positionNodes_.push_back(node);
+                blockKind_.push_back(BlockKind::Position);
+                blockLength0_.push_back(dual0(node));
+            }
+            if (node < n)
+            {
+                blockOfEdge_[node] = freeBlockCount();
+                blockKind_.push_back(BlockKind::Rotation);
+                blockLength0_.push_back(restLength0_[node]);
+            }
         }
     }
 
     void CosseratRod::setClamped(End end, bool clamped)
     {
         clamped_[index(end)] = clamped;
-        clampNodes(state_);
+        buildBlocks();
+        resetHeldNodes(state_);
     }
 
     void CosseratRod::setTwist(End end, double radians)
     {
         requireFiniteValue(radians, "clamp twist");
-        const double change = radians - twist_[index(end)];
         twist_[index(end)] = radians;
-        if (!clamped_[index(end)] || change == 0.0 || state_.rotations.empty())
+    }
+
+    std::vector<double> CosseratRod::designTwists() const
+    {
+        std::vector<double> twists{twist_[0], twist_[1]};
+        for (const NodeClamp &hold : holds_)
+            twists.push_back(hold.twist);
+        return twists;
+    }
+
+    std::vector<std::pair<double, double>> CosseratRod::rotationHolds(const std::vector<double> &values) const
+    {
+        // (arc length fraction, value) of the ends that are clamped and the Clamp holds, in arc-length order.
+        std::vector<std::pair<double, double>> holds;
+        if (clamped_[0])
+            holds.emplace_back(0.0, values[0]);
+        for (int node = 1; node < elementCount(); ++node)
+        {
+            const int hold = holdOfNode_[node];
+            if (hold >= 0 && holds_[hold].hold == ClampHold::Clamp)
+                holds.emplace_back(nodeArcLength_[node], values[2 + hold]);
+        }
+        if (clamped_[1])
+            holds.emplace_back(1.0, values[1]);
+        return holds;
+    }
+
+    double CosseratRod::interpolate(const std::vector<std::pair<double, double>> &holds, double s)
+    {
+        if (holds.empty())
+            return 0.0;
+        if (s <= holds.front().first)
+            return holds.front().second;
+        for (std::size_t k = 1; k < holds.size(); ++k)
+            if (s <= holds[k].first)
+            {
+                const auto &[s0, r0] = holds[k - 1];
+                const auto &[s1, r1] = holds[k];
+                return r0 + (r1 - r0) * (s - s0) / (s1 - s0);
+            }
+        return holds.back().second;
+    }
+
+    void CosseratRod::predictTwists(RodState &state) const
+    {
+        // A state made at other twists: turn every edge about its tangent by the change, interpolated
+        // linearly in arc length between the rotation holds (uniform torsion), before the solve.
+        const std::vector<double> current = designTwists();
+        if (state.twists.size() != current.size())
+        {
+            state.twists = current;
             return;
-        // Predictor for the next warm start: spread the change linearly from the other end
-        // (uniform torsion), each edge turning about its own tangent.
-        const bool otherClamped = clamped_[1 - index(end)];
+        }
+        std::vector<double> change(current.size());
+        bool changed = false;
+        for (std::size_t k = 0; k < current.size(); ++k)
+        {
+            change[k] = current[k] - state.twists[k];
+            changed = changed || change[k] != 0.0;
+        }
+        state.twists = current;
+        if (!changed)
+            return;
+        const std::vector<std::pair<double, double>> holds = rotationHolds(change);
         for (int j = 0; j < elementCount(); ++j)
         {
-            const double share = !otherClamped ? 1.0 : (end == End::Goal ? midArcLength_[j] : 1.0 - midArcLength_[j]);
-            state_.rotations[j] = (state_.rotations[j] *
-                                   Eigen::Quaterniond(Eigen::AngleAxisd(share * change, Eigen::Vector3d::UnitZ())))
-                                      .normalized();
+            const double angle = interpolate(holds, midArcLength_[j]);
+            if (angle != 0.0)
+                state.rotations[j] = (state.rotations[j] * aboutTangent(angle)).normalized();
         }
+    }
+
+    void CosseratRod::setClampPose(End end, const Eigen::Vector3d &position, const Eigen::Quaterniond &frame)
+    {
+        if (!position.allFinite())
+            throw InvalidArgument("clamp position must be finite");
+        requireUnitFrame(frame, "clamp");
+        clampPosition_[index(end)] = position;
+        clampBase_[index(end)] = frame.normalized();
+        resetHeldNodes(state_);
+    }
+
+    Eigen::Quaterniond CosseratRod::clampFrame(End end) const
+    {
+        return clampBase_[index(end)] * aboutTangent(twist_[index(end)]);
+    }
+
+    int CosseratRod::addNodeClamp(const NodeClamp &hold)
+    {
+        const int n = elementCount();
+        if (hold.node < 1 || hold.node >= n)
+            throw InvalidArgument("node hold at node " + std::to_string(hold.node) + ": must be an interior node 1.." +
+                                  std::to_string(n - 1));
+        if (holdOfNode_[hold.node] >= 0)
+            throw InvalidArgument("node " + std::to_string(hold.node) + " is held already");
+        if (!hold.position.allFinite())
+            throw InvalidArgument("node hold position must be finite");
+        requireFiniteValue(hold.twist, "node hold twist");
+        requireUnitFrame(hold.frame, "node hold");
+        NodeClamp stored = hold;
+        stored.frame.normalize();
+        if (stored.hold == ClampHold::Pivot)
+            stored.twist = 0.0;
+        HoldData data;
+        const int i = hold.node;
+        Eigen::Quaterniond after = restFrames_[i];
+        if (after.coeffs().dot(restFrames_[i - 1].coeffs()) < 0.0)
+            after.coeffs() = -after.coeffs();
+        data.restFrame = restFrames_[i - 1].slerp(0.5, after).normalized();
+        if (preformed_)
+        {
+            const Eigen::Vector3d ones = Eigen::Vector3d::Ones();
+            data.restOmegaBefore =
+                bendTerm(restFrames_[i - 1], data.restFrame, 0.5 * restLength0_[i - 1], Eigen::Vector3d::Zero(), ones).omega;
+            data.restOmegaAfter =
+                bendTerm(data.restFrame, restFrames_[i], 0.5 * restLength0_[i], Eigen::Vector3d::Zero(), ones).omega;
+        }
+        if (stored.hold == ClampHold::Pivot)
+        {
+            int pivots = 0;
+            for (const NodeClamp &other : holds_)
+                pivots += other.hold == ClampHold::Pivot ? 1 : 0;
+            data.pivot = pivots;
+        }
+        holds_.push_back(stored);
+        holdData_.push_back(data);
+        holdOfNode_[i] = static_cast<int>(holds_.size()) - 1;
+        // Pivot indices follow the order of the holds.
+        buildBlocks();
+        state_ = initialState();
+        return static_cast<int>(holds_.size()) - 1;
+    }
+
+    int CosseratRod::addNodeClamp(int node, const Eigen::Vector3d &position, const Eigen::Vector3d &tangent,
+                                  ClampHold hold)
+    {
+        if (node < 1 || node >= elementCount())
+            throw InvalidArgument("node hold at node " + std::to_string(node) + ": must be an interior node 1.." +
+                                  std::to_string(elementCount() - 1));
+        if (!tangent.allFinite() || !(tangent.norm() > 0.0))
+            throw InvalidArgument("node hold tangent must be finite and non-zero");
+        Eigen::Quaterniond after = restFrames_[node];
+        if (after.coeffs().dot(restFrames_[node - 1].coeffs()) < 0.0)
+            after.coeffs() = -after.coeffs();
+        const Eigen::Quaterniond rest = restFrames_[node - 1].slerp(0.5, after).normalized();
+        NodeClamp clamp;
+        clamp.node = node;
+        clamp.position = position;
+        clamp.frame = (rotation::transport(rest * Eigen::Vector3d::UnitZ(), tangent.normalized()) * rest).normalized();
+        clamp.hold = hold;
+        return addNodeClamp(clamp);
+    }
+
+    void CosseratRod::setNodeClampTwist(int index, double radians)
+    {
+        if (index < 0 || index >= static_cast<int>(holds_.size()))
+            throw InvalidArgument("no node hold " + std::to_string(index));
+        if (holds_[index].hold != ClampHold::Clamp)
+            throw InvalidArgument("node hold " + std::to_string(index) + " is a pivot: its rotation is free");
+        requireFiniteValue(radians, "node hold twist");
+        holds_[index].twist = radians;
+    }
+
+    void CosseratRod::clearNodeClamps()
+    {
+        holds_.clear();
+        holdData_.clear();
+        holdOfNode_.assign(nodeCount(), -1);
+        buildBlocks();
+        state_ = initialState();
+    }
+
+    void CosseratRod::addNodeLoad(const NodeLoad &load)
+    {
+        if (load.node < 0 || load.node > elementCount())
+            throw InvalidArgument("node load at node " + std::to_string(load.node) + ": must be in 0.." +
+                                  std::to_string(elementCount()));
+        if (!load.force.allFinite() || !load.moment.allFinite())
+            throw InvalidArgument("node load at node " + std::to_string(load.node) + " must be finite");
+        loads_.push_back(load);
     }
 
     void CosseratRod::setLengthScale(double lambda)
@@ -208,6 +477,14 @@ namespace flexroute
         return lengthScale_ * total;
     }
 
+    double CosseratRod::loadScale() const
+    {
+        double scale = mass() * gravity_.norm();
+        for (const NodeLoad &load : loads_)
+            scale += load.force.norm() + load.moment.norm() / restLength();
+        return scale;
+    }
+
     double CosseratRod::dualLength(int node) const
     {
         const int n = elementCount();
@@ -218,43 +495,77 @@ namespace flexroute
         return 0.5 * (restLength(node - 1) + restLength(node));
     }
 
-    Eigen::Quaterniond CosseratRod::clampFrame(End end) const
+    double CosseratRod::blockLength(int freeBlock) const { return lengthScale_ * blockLength0_[freeBlock]; }
+
+    double CosseratRod::nodeWeight(int node, double loadFactor, Eigen::Vector3d &weight) const
     {
-        const double angle = twist_[index(end)];
-        return portFrame_[index(end)] * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ()));
+        const double mass = properties_.massPerLength * kMetresPerMillimetre * dualLength(node);  // kg
+        weight = loadFactor * mass * gravity_;
+        return mass;
     }
 
-    void CosseratRod::clampNodes(RodState &state) const
+    void CosseratRod::resetHeldNodes(RodState &state) const
     {
         if (state.positions.empty())
             return;
         if (clamped_[0])
-            state.positions.front() = centerNodes_.front();
+            state.positions.front() = clampPosition_[0];
         if (clamped_[1])
-            state.positions.back() = centerNodes_.back();
+            state.positions.back() = clampPosition_[1];
+        for (const NodeClamp &hold : holds_)
+            state.positions[hold.node] = hold.position;
+    }
+
+    Eigen::Quaterniond CosseratRod::holdFrame(int hold, const RodState &state) const
+    {
+        const NodeClamp &h = holds_[hold];
+        const double angle = h.hold == ClampHold::Pivot ? state.pivotAngles[holdData_[hold].pivot] : h.twist;
+        return h.frame * aboutTangent(angle);
+    }
+
+    double CosseratRod::holdRoll(int hold) const
+    {
+        return holds_[hold].twist + rotation::twistAngle(holdData_[hold].restFrame.conjugate() * holds_[hold].frame);
+    }
+
+    double CosseratRod::endRoll(End end) const
+    {
+        const int e = index(end);
+        return twist_[e] + rotation::twistAngle(portFrame_[e].conjugate() * clampBase_[e]);
     }
 
     RodState CosseratRod::initialState() const
     {
-        double startTwist = clamped_[0] ? twist_[0] : (clamped_[1] ? twist_[1] : 0.0);
-        double endTwist = clamped_[1] ? twist_[1] : startTwist;
+        // Roll of the rotation holds along the arc length: piecewise linear between them, constant beyond.
+        std::vector<double> roll{endRoll(End::Start), endRoll(End::Goal)};
+        for (std::size_t k = 0; k < holds_.size(); ++k)
+            roll.push_back(holds_[k].hold == ClampHold::Clamp ? holdRoll(static_cast<int>(k)) : 0.0);
+        const std::vector<std::pair<double, double>> rolls = rotationHolds(roll);
+        auto rollAt = [&](double s) { return interpolate(rolls, s); };
         RodState state;
+        state.lengthScale = lengthScale_;
+        state.twists = designTwists();
         state.positions = centerNodes_;
+        resetHeldNodes(state);
         for (int j = 0; j < elementCount(); ++j)
-        {
-            const double angle = startTwist + (endTwist - startTwist) * midArcLength_[j];
-            state.rotations.push_back(restFrames_[j] * Eigen::Quaterniond(Eigen::AngleAxisd(angle, Eigen::Vector3d::UnitZ())));
-        }
+            state.rotations.push_back(restFrames_[j] * aboutTangent(rollAt(midArcLength_[j])));
+        for (std::size_t k = 0; k < holds_.size(); ++k)
+            if (holds_[k].hold == ClampHold::Pivot)
+                state.pivotAngles.push_back(rollAt(nodeArcLength_[holds_[k].node]) -
+                                            rotation::twistAngle(holdData_[k].restFrame.conjugate() * holds_[k].frame));
         return state;
     }
 
     void CosseratRod::setState(RodState state)
     {
         if (static_cast<int>(state.positions.size()) != nodeCount() ||
-            static_cast<int>(state.rotations.size()) != elementCount())
-            throw InvalidArgument("rod state with " + std::to_string(state.positions.size()) + " nodes and " +
-                                  std::to_string(state.rotations.size()) + " edges, expected " +
-                                  std::to_string(nodeCount()) + " and " + std::to_string(elementCount()));
+            static_cast<int>(state.rotations.size()) != elementCount() ||
+            state.pivotAngles.size() != state_.pivotAngles.size())
+            throw InvalidArgument("rod state with " + std::to_string(state.positions.size()) + " nodes, " +
+                                  std::to_string(state.rotations.size()) + " edges and " +
+                                  std::to_string(state.pivotAngles.size()) + " pivot angles, expected " +
+                                  std::to_string(nodeCount()) + ", " + std::to_string(elementCount()) + " and " +
+                                  std::to_string(state_.pivotAngles.size()));
         for (std::size_t i = 0; i < state.positions.size(); ++i)
             if (!state.positions[i].allFinite())
                 throw InvalidArgument("rod state position " + std::to_string(i) + " is not finite");
@@ -265,46 +576,32 @@ namespace flexroute
                 throw InvalidArgument("rod state quaternion " + std::to_string(j) + " has norm " + formatNumber(norm));
             state.rotations[j].normalize();
         }
-        clampNodes(state);
+        for (double angle : state.pivotAngles)
+            requireFiniteValue(angle, "rod state pivot angle");
+        if (!std::isfinite(state.lengthScale) || !(state.lengthScale > 0.0))
+            throw InvalidArgument("rod state length scale " + formatNumber(state.lengthScale) + " must be finite and > 0");
+        resetHeldNodes(state);
         state_ = std::move(state);
     }
 
-    int CosseratRod::freeBlockCount() const
+    int CosseratRod::nodeSlot(int node, bool positionsOnly) const
     {
-        return 2 * elementCount() + 1 - (clamped_[0] ? 1 : 0) - (clamped_[1] ? 1 : 0);
+        if (positionsOnly)
+            return positionSlotOfNode_[node];
+        return positionSlotOfNode_[node] >= 0 ? blockOfNode_[node] : -1;
     }
 
-    int CosseratRod::freeBlockOfNode(int node) const
-    {
-        if ((node == 0 && clamped_[0]) || (node == elementCount() && clamped_[1]))
-            return -1;
-        return 2 * node - (clamped_[0] ? 1 : 0);
-    }
-
-    int CosseratRod::freeBlockOfEdge(int edge) const { return 2 * edge + 1 - (clamped_[0] ? 1 : 0); }
-
-    bool CosseratRod::isRotationBlock(int freeBlock) const
-    {
-        const int full = freeBlock + (clamped_[0] ? 1 : 0);
-        return full % 2 == 1;
-    }
-
-    double CosseratRod::blockLength(int freeBlock) const
-    {
-        const int full = freeBlock + (clamped_[0] ? 1 : 0);
-        return full % 2 == 1 ? restLength(full / 2) : dualLength(full / 2);
-    }
-
-    double CosseratRod::addEdge(const RodState &state, int edge, Eigen::VectorXd *gradient, BandedHessian *hessian) const
+    double CosseratRod::addEdge(const RodState &state, int edge, Eigen::VectorXd *gradient, BandedHessian *hessian,
+                                bool positionsOnly) const
     {
         const double h = restLength(edge);
         const EdgeTerm term = edgeTerm(state.positions[edge], state.positions[edge + 1], state.rotations[edge], h,
                                        restGamma_[edge], stiffnessGamma_);
         if (!gradient && !hessian)
             return term.energy;
-        const int a = freeBlockOfNode(edge);
-        const int b = freeBlockOfNode(edge + 1);
-        const int r = freeBlockOfEdge(edge);
+        const int a = nodeSlot(edge, positionsOnly);
+        const int b = nodeSlot(edge + 1, positionsOnly);
+        const int r = positionsOnly ? -1 : blockOfEdge_[edge];
         const Eigen::Vector3d force = term.rotation * term.w;
         addTo(gradient, a, -force);
         addTo(gradient, b, force);
@@ -313,14 +610,16 @@ namespace flexroute
             return term.energy;
         const Eigen::Matrix3d &rot = term.rotation;
         const Eigen::Matrix3d k = stiffnessGamma_.asDiagonal();
-        const Eigen::Matrix3d ux = skew(term.u);
         const Eigen::Matrix3d hpp = rot * k * rot.transpose() / h;
-        const Eigen::Matrix3d hbr = rot * (k * ux - skew(term.w));
-        const Eigen::Matrix3d hrr = h * (ux.transpose() * k * ux + 0.5 * (term.u * term.w.transpose() + term.w * term.u.transpose()) -
-                                         term.u.dot(term.w) * Eigen::Matrix3d::Identity());
         addTo(hessian, a, a, hpp);
         addTo(hessian, b, b, hpp);
         addTo(hessian, b, a, -hpp);
+        if (r < 0)
+            return term.energy;
+        const Eigen::Matrix3d ux = skew(term.u);
+        const Eigen::Matrix3d hbr = rot * (k * ux - skew(term.w));
+        const Eigen::Matrix3d hrr = h * (ux.transpose() * k * ux + 0.5 * (term.u * term.w.transpose() + term.w * term.u.transpose()) -
+                                         term.u.dot(term.w) * Eigen::Matrix3d::Identity());
         addTo(hessian, r, r, hrr);
         addTo(hessian, b, r, hbr);
         addTo(hessian, a, r, -hbr);
@@ -355,40 +654,125 @@ namespace flexroute
         const int n = elementCount();
         double energy = 0.0;
         for (int i = 1; i < n; ++i)
-            energy += addBend(state.rotations[i - 1], state.rotations[i], dualLength(i), restOmega_[i], freeBlockOfEdge(i - 1),
-                              freeBlockOfEdge(i), gradient, hessian);
+        {
+            const int hold = holdOfNode_[i];
+            if (hold < 0)
+            {
+                energy += addBend(state.rotations[i - 1], state.rotations[i], dualLength(i), restOmega_[i],
+                                  blockOfEdge_[i - 1], blockOfEdge_[i], gradient, hessian);
+                continue;
+            }
+            const Eigen::Quaterniond frame = holdFrame(hold, state);
+            const int pivot = blockOfNode_[i];  // the pivot block, or −1 for a clamp
+            energy += addBend(state.rotations[i - 1], frame, 0.5 * restLength(i - 1), holdData_[hold].restOmegaBefore,
+                              blockOfEdge_[i - 1], pivot, gradient, hessian);
+            energy += addBend(frame, state.rotations[i], 0.5 * restLength(i), holdData_[hold].restOmegaAfter, pivot,
+                              blockOfEdge_[i], gradient, hessian);
+        }
         if (clamped_[0])
             energy += addBend(clampFrame(End::Start), state.rotations[0], 0.5 * restLength(0), restOmegaStart_, -1,
-                              freeBlockOfEdge(0), gradient, hessian);
+                              blockOfEdge_[0], gradient, hessian);
         if (clamped_[1])
             energy += addBend(state.rotations[n - 1], clampFrame(End::Goal), 0.5 * restLength(n - 1), restOmegaEnd_,
-                              freeBlockOfEdge(n - 1), -1, gradient, hessian);
+                              blockOfEdge_[n - 1], -1, gradient, hessian);
         return energy;
     }
 
-    double CosseratRod::addGravity(const RodState &state, double loadFactor, Eigen::VectorXd *gradient) const
+    double CosseratRod::addGravityAndForces(const RodState &state, double loadFactor, Eigen::VectorXd *gradient,
+                                            bool positionsOnly, double &forceEnergy) const
     {
         double energy = 0.0;
         for (int i = 0; i < nodeCount(); ++i)
         {
-            const Eigen::Vector3d weight = loadFactor * nodeMass(i) * gravity_;
+            Eigen::Vector3d weight;
+            nodeWeight(i, loadFactor, weight);
             energy -= weight.dot(state.positions[i]);
-            addTo(gradient, freeBlockOfNode(i), -weight);
+            addTo(gradient, nodeSlot(i, positionsOnly), -weight);
+        }
+        for (const NodeLoad &load : loads_)
+        {
+            const Eigen::Vector3d force = loadFactor * load.force;
+            forceEnergy -= force.dot(state.positions[load.node]);
+            addTo(gradient, nodeSlot(load.node, positionsOnly), -force);
         }
         return energy;
     }
 
-    double CosseratRod::penetration(const Eigen::Vector3d &position, Eigen::Vector3d &normal, double &clearance) const
+    double CosseratRod::addMoments(const RodState &state, double loadFactor, Eigen::VectorXd *gradient,
+                                   BandedHessian *hessian) const
     {
-        const ContactQuery query = contactField_->query(position / kMillimetre);
-        normal = query.normal;
-        clearance = query.distance - radius_ / kMillimetre;
-        if (!std::isfinite(query.distance))
-            return 0.0;
-        return std::max(0.0, radius_ - kMillimetre * query.distance);
+        const int n = elementCount();
+        double energy = 0.0;
+        auto addOnEdge = [&](int edge, const Eigen::Vector3d &moment) {
+            const Eigen::Quaterniond &p = state.rotations[edge];
+            const Eigen::Quaterniond &reference = restFrames_[edge];
+            Eigen::Vector3d psi;
+            if (!rotationFrom(p, reference, psi))
+            {
+                energy = std::numeric_limits<double>::infinity();  // beyond the half turn the load is not defined
+                return;
+            }
+            energy -= moment.dot(psi);
+            const int block = blockOfEdge_[edge];
+            const Eigen::Vector3d g = momentGradient(p, reference, moment);
+            addTo(gradient, block, g);
+            if (!hessian)
+                return;
+            // Chart Hessian ∂²/∂δ² V(p ⊗ exp(δ)) = ∂G/∂δ − ½[G]× (G the body gradient), G differentiated centrally.
+            Eigen::Matrix3d dg;
+            for (int k = 0; k < 3; ++k)
+            {
+                const Eigen::Vector3d step = kMomentDifferenceStep * Eigen::Vector3d::Unit(k);
+                const Eigen::Vector3d plus = momentGradient(p * rotation::exp(step), reference, moment);
+                const Eigen::Vector3d minus = momentGradient(p * rotation::exp(-step), reference, moment);
+                dg.col(k) = (plus - minus) / (2.0 * kMomentDifferenceStep);
+            }
+            const Eigen::Matrix3d chart = dg - 0.5 * skew(g);
+            addTo(hessian, block, block, 0.5 * (chart + chart.transpose()));
+        };
+        for (const NodeLoad &load : loads_)
+        {
+            if (load.moment.squaredNorm() == 0.0)
+                continue;
+            const Eigen::Vector3d moment = loadFactor * load.moment;
+            if (load.node == 0)
+                addOnEdge(0, moment);
+            else if (load.node == n)
+                addOnEdge(n - 1, moment);
+            else
+            {
+                addOnEdge(load.node - 1, 0.5 * moment);
+                addOnEdge(load.node, 0.5 * moment);
+            }
+        }
+        return energy;
     }
 
-    double CosseratRod::addContact(const RodState &state, Eigen::VectorXd *gradient, BandedHessian *hessian) const
+    void CosseratRod::setContactField(const ContactField *field)
+    {
+        contactField_ = field;
+        queriedPosition_.assign(nodeCount(), Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
+        queried_.assign(nodeCount(), ContactQuery());
+    }
+
+    double CosseratRod::penetration(int node, const Eigen::Vector3d &position, Eigen::Vector3d &normal,
+                                    double &clearance) const
+    {
+        if (!(queriedPosition_[node] == position))
+        {
+            queried_[node] = contactField_->query(position);
+            queriedPosition_[node] = position;
+        }
+        const ContactQuery &query = queried_[node];
+        normal = query.normal;
+        clearance = query.distance - radius_;
+        if (!std::isfinite(query.distance))
+            return 0.0;
+        return std::max(0.0, radius_ - query.distance);
+    }
+
+    double CosseratRod::addContact(const RodState &state, Eigen::VectorXd *gradient, BandedHessian *hessian,
+                                   bool positionsOnly) const
     {
         if (!contactField_)
             return 0.0;
@@ -398,13 +782,13 @@ namespace flexroute
         {
             Eigen::Vector3d normal;
             double clearance = 0.0;
-            const double depth = penetration(state.positions[i], normal, clearance);
+            const double depth = penetration(i, state.positions[i], normal, clearance);
             if (depth <= 0.0)
                 continue;
-            const double scale = dualLength(i) * contactStiffness_;
+            const double scale = dualLength(i) * contactScale_;
             const double root = std::sqrt(depth);
             energy += scale * depth * depth * root;
-            const int block = freeBlockOfNode(i);
+            const int block = nodeSlot(i, positionsOnly);
             addTo(gradient, block, -2.5 * scale * depth * root * normal);
             addTo(hessian, block, block, 3.75 * scale * root * normal * normal.transpose());
         }
@@ -419,16 +803,31 @@ namespace flexroute
             gradient->setZero(dofCount());
         if (hessian)
         {
-            if (hessian->size() != dofCount())
+            if (hessian->size() != dofCount() || hessian->bandwidth() != 8)
                 *hessian = BandedHessian(freeBlockCount());
             hessian->setZero();
         }
         EnergyParts energy;
         for (int j = 0; j < elementCount(); ++j)
-            energy.stretchShear += addEdge(state, j, gradient, hessian);
+            energy.stretchShear += addEdge(state, j, gradient, hessian, false);
         energy.bendTwist = addBends(state, gradient, hessian);
-        energy.gravity = addGravity(state, loadFactor, gradient);
-        energy.contact = addContact(state, gradient, hessian);
+        energy.gravity = addGravityAndForces(state, loadFactor, gradient, false, energy.loads);
+        energy.loads += addMoments(state, loadFactor, gradient, hessian);
+        energy.contact = addContact(state, gradient, hessian, false);
+        // A pivot turns about its tangent only: its other two components are inert.
+        for (int block = 0; block < freeBlockCount(); ++block)
+        {
+            if (blockKind_[block] != BlockKind::Pivot)
+                continue;
+            if (gradient)
+                gradient->segment<2>(3 * block).setZero();
+            if (hessian)
+            {
+                const double inert = stiffnessOmega_[2] / blockLength(block);
+                hessian->isolate(3 * block, inert);
+                hessian->isolate(3 * block + 1, inert);
+            }
+        }
         if (parts)
             *parts = energy;
         return energy.total();
@@ -445,22 +844,51 @@ namespace flexroute
         return evaluate(state, loadFactor, &gradient, hessian, parts);
     }
 
+    double CosseratRod::assemblePositions(const RodState &state, double loadFactor, Eigen::VectorXd &gradient,
+                                          BandedHessian *hessian) const
+    {
+        const int blocks = positionBlockCount();
+        gradient.setZero(3 * blocks);
+        if (hessian)
+        {
+            if (hessian->size() != 3 * blocks || hessian->bandwidth() != 5)
+                *hessian = BandedHessian(std::max(1, blocks), 1);
+            hessian->setZero();
+        }
+        double energy = 0.0;
+        for (int j = 0; j < elementCount(); ++j)
+            energy += addEdge(state, j, &gradient, hessian, true);
+        double forceEnergy = 0.0;
+        energy += addGravityAndForces(state, loadFactor, &gradient, true, forceEnergy);
+        energy += forceEnergy;
+        energy += addContact(state, &gradient, hessian, true);
+        return energy;
+    }
+
+    double CosseratRod::rotationEnergy(const RodState &state, double loadFactor) const
+    {
+        return addBends(state, nullptr, nullptr) + addMoments(state, loadFactor, nullptr, nullptr);
+    }
+
     RodState CosseratRod::retract(const RodState &state, const Eigen::VectorXd &step) const
     {
         RodState moved = state;
         for (int i = 0; i < nodeCount(); ++i)
         {
-            const int block = freeBlockOfNode(i);
+            const int block = nodeSlot(i, false);
             if (block >= 0)
                 moved.positions[i] += step.segment<3>(3 * block);
         }
         for (int j = 0; j < elementCount(); ++j)
         {
             Eigen::Quaterniond &p = moved.rotations[j];
-            p = (p * rotation::exp(step.segment<3>(3 * freeBlockOfEdge(j)))).normalized();
+            p = (p * rotation::exp(step.segment<3>(3 * blockOfEdge_[j]))).normalized();
             if (j > 0 && p.coeffs().dot(moved.rotations[j - 1].coeffs()) < 0.0)
                 p.coeffs() = -p.coeffs();
         }
+        for (std::size_t k = 0; k < holds_.size(); ++k)
+            if (holds_[k].hold == ClampHold::Pivot)
+                moved.pivotAngles[holdData_[k].pivot] += step[3 * blockOfNode_[holds_[k].node] + 2];
         return moved;
     }
 
@@ -468,51 +896,105 @@ namespace flexroute
     {
         const int n = elementCount();
         auto nodeStep = [&](int node) -> Eigen::Vector3d {
-            const int block = freeBlockOfNode(node);
+            const int block = nodeSlot(node, false);
             return block >= 0 ? Eigen::Vector3d(step.segment<3>(3 * block)) : Eigen::Vector3d::Zero();
         };
         RodState moved = state;
+        predictTwists(moved);
+        moved.lengthScale = lengthScale_;
+        const double stretch = lengthScale_ / state.lengthScale;  // a state made for another λ keeps its strains
         std::vector<Eigen::Vector3d> chords(n);
         for (int j = 0; j < n; ++j)
         {
-            const Eigen::Vector3d theta = step.segment<3>(3 * freeBlockOfEdge(j));
-            const Eigen::Quaterniond turn = rotation::exp(theta);
+            const Eigen::Vector3d theta = step.segment<3>(3 * blockOfEdge_[j]);
             Eigen::Quaterniond &p = moved.rotations[j];
             const Eigen::Vector3d omega = p * theta;  // world-frame rotation vector
-            p = (p * turn).normalized();
+            p = (p * rotation::exp(theta)).normalized();
             if (j > 0 && p.coeffs().dot(moved.rotations[j - 1].coeffs()) < 0.0)
                 p.coeffs() = -p.coeffs();
-            const Eigen::Vector3d chord = state.positions[j + 1] - state.positions[j];
+            const Eigen::Vector3d chord = stretch * (state.positions[j + 1] - state.positions[j]);
             const Eigen::Vector3d chordStep = nodeStep(j + 1) - nodeStep(j);
-            const Eigen::Quaterniond worldTurn = rotation::exp(omega);
-            chords[j] = worldTurn * chord + (chordStep - omega.cross(chord));
+            chords[j] = rotation::exp(omega) * chord + (chordStep - omega.cross(chord));
         }
-        const bool fromStart = clamped_[0] || !clamped_[1];
-        if (fromStart)
-        {
-            moved.positions[0] = state.positions[0] + nodeStep(0);
-            for (int j = 0; j < n; ++j)
-                moved.positions[j + 1] = moved.positions[j] + chords[j];
-        }
-        else
-        {
-            moved.positions[n] = state.positions[n];
-            for (int j = n - 1; j >= 0; --j)
-                moved.positions[j] = moved.positions[j + 1] - chords[j];
-        }
-        if (clamped_[0] && clamped_[1])
-        {
-            const Eigen::Vector3d gap = moved.positions[n] - state.positions[n];
-            double s = 0.0;
-            const double total = restLength();
-            for (int i = 1; i <= n; ++i)
-            {
-                s += restLength(i - 1);
-                moved.positions[i] -= (s / total) * gap;
-            }
-        }
-        clampNodes(moved);
+        for (std::size_t k = 0; k < holds_.size(); ++k)
+            if (holds_[k].hold == ClampHold::Pivot)
+                moved.pivotAngles[holdData_[k].pivot] += step[3 * blockOfNode_[holds_[k].node] + 2];
+        integrateAndClose(moved, chords, state.positions[0] + nodeStep(0));
         return moved;
+    }
+
+    void CosseratRod::integrateAndClose(RodState &state, std::vector<Eigen::Vector3d> &chords,
+                                        const Eigen::Vector3d &freeStart) const
+    {
+        const int n = elementCount();
+        std::vector<int> held;
+        for (int node = 0; node <= n; ++node)
+            if (holdsPosition(node))
+                held.push_back(node);
+        resetHeldNodes(state);
+        if (held.empty())
+        {
+            state.positions[0] = freeStart;
+            for (int j = 0; j < n; ++j)
+                state.positions[j + 1] = state.positions[j] + chords[j];
+            return;
+        }
+        for (int j = held.front() - 1; j >= 0; --j)
+            state.positions[j] = state.positions[j + 1] - chords[j];
+        for (std::size_t k = 1; k < held.size(); ++k)
+            closeSpan(state, chords, held[k - 1], held[k]);
+        for (int j = held.back(); j < n; ++j)
+            state.positions[j + 1] = state.positions[j] + chords[j];
+        for (int j = 1; j < n; ++j)
+            if (state.rotations[j].coeffs().dot(state.rotations[j - 1].coeffs()) < 0.0)
+                state.rotations[j].coeffs() = -state.rotations[j].coeffs();
+    }
+
+    void CosseratRod::closeSpan(RodState &state, std::vector<Eigen::Vector3d> &chords, int first, int last) const
+    {
+        double span = 0.0;
+        for (int j = first; j < last; ++j)
+            span += restLength(j);
+        auto gapOf = [&]() {
+            Eigen::Vector3d end = state.positions[first];
+            for (int j = first; j < last; ++j)
+                end += chords[j];
+            return Eigen::Vector3d(end - state.positions[last]);
+        };
+        Eigen::Vector3d gap = gapOf();
+        // Turn the edges, ω_j = μ × t_j: Σ ω_j × c_j = −A μ with A = Σ |c_j| (I − t_j t_jᵀ); solve A μ = gap.
+        for (int iteration = 0; iteration < kCloseIterations && gap.norm() > 1e-12 * span; ++iteration)
+        {
+            Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
+            for (int j = first; j < last; ++j)
+            {
+                const double length = chords[j].norm();
+                const Eigen::Vector3d t = chords[j] / length;
+                a += length * (Eigen::Matrix3d::Identity() - t * t.transpose());
+            }
+            a += kCloseRegularisation * a.trace() / 3.0 * Eigen::Matrix3d::Identity();
+            Eigen::Vector3d mu = a.ldlt().solve(gap);
+            double largest = 0.0;
+            for (int j = first; j < last; ++j)
+                largest = std::max(largest, mu.cross(chords[j].normalized()).norm());
+            if (!std::isfinite(largest))
+                break;
+            if (largest > kMaxCloseTurn)
+                mu *= kMaxCloseTurn / largest;
+            for (int j = first; j < last; ++j)
+            {
+                const Eigen::Quaterniond turn = rotation::exp(mu.cross(chords[j].normalized()));
+                state.rotations[j] = (turn * state.rotations[j]).normalized();
+                chords[j] = turn * chords[j];
+            }
+            gap = gapOf();
+        }
+        // What turning could not close is spread over the span's nodes (stretch).
+        for (int j = first; j < last; ++j)
+        {
+            if (j + 1 < last)
+                state.positions[j + 1] = state.positions[j] + chords[j] - (restLength(j) / span) * gap;
+        }
     }
 
     double CosseratRod::roundoffForce(const RodState &state) const
@@ -534,14 +1016,49 @@ namespace flexroute
         results.nodes.resize(nodeCount());
         results.minClearance = std::numeric_limits<double>::infinity();
         results.minBendRadius = std::numeric_limits<double>::infinity();
-        std::vector<Eigen::Vector3d> nodeForce(nodeCount(), Eigen::Vector3d::Zero());  // ∂W/∂φ_i except elastic
+        std::vector<Eigen::Vector3d> external(nodeCount(), Eigen::Vector3d::Zero());  // weight + contact + node forces
+        for (const NodeLoad &load : loads_)
+        {
+            const Eigen::Vector3d force = loadFactor * load.force;
+            external[load.node] += force;
+            results.appliedForce += force;
+            results.appliedMoment += state.positions[load.node].cross(force);
+        }
+        auto appliedEdgeMoment = [&](int edge, const Eigen::Vector3d &moment) {
+            Eigen::Vector3d psi;
+            rotationFrom(state.rotations[edge], restFrames_[edge], psi);
+            results.appliedMoment += rotation::leftJacobianInverse(psi).transpose() * moment;
+        };
+        for (const NodeLoad &load : loads_)
+        {
+            const Eigen::Vector3d moment = loadFactor * load.moment;
+            if (load.node == 0)
+                appliedEdgeMoment(0, moment);
+            else if (load.node == n)
+                appliedEdgeMoment(n - 1, moment);
+            else
+            {
+                appliedEdgeMoment(load.node - 1, 0.5 * moment);
+                appliedEdgeMoment(load.node, 0.5 * moment);
+            }
+        }
         for (int i = 0; i <= n; ++i)
         {
             NodeResult &node = results.nodes[i];
-            node.position = state.positions[i] / kMillimetre;
+            node.position = state.positions[i];
             Eigen::Vector3d omega = Eigen::Vector3d::Zero();
             Eigen::Quaterniond frame;
-            if (i > 0 && i < n)
+            const int hold = i > 0 && i < n ? holdOfNode_[i] : -1;
+            if (hold >= 0)
+            {
+                frame = holdFrame(hold, state);
+                const Eigen::Vector3d before = bendTerm(state.rotations[i - 1], frame, 0.5 * restLength(i - 1),
+                                                        holdData_[hold].restOmegaBefore, stiffnessOmega_).omega;
+                const Eigen::Vector3d after = bendTerm(frame, state.rotations[i], 0.5 * restLength(i),
+                                                       holdData_[hold].restOmegaAfter, stiffnessOmega_).omega;
+                omega = before.head<2>().norm() > after.head<2>().norm() ? before : after;
+            }
+            else if (i > 0 && i < n)
             {
                 Eigen::Quaterniond next = state.rotations[i];
                 if (next.coeffs().dot(state.rotations[i - 1].coeffs()) < 0.0)
@@ -562,41 +1079,68 @@ namespace flexroute
                     omega = bendTerm(state.rotations[n - 1], clampFrame(End::Goal), 0.5 * restLength(n - 1), restOmegaEnd_, stiffnessOmega_).omega;
             }
             node.frame = frame.normalized().toRotationMatrix();
-            node.curvature = std::hypot(omega.x(), omega.y()) * kMillimetre;
+            node.curvature = std::hypot(omega.x(), omega.y());
             node.bendRadius = node.curvature > 0.0 ? 1.0 / node.curvature : std::numeric_limits<double>::infinity();
-            const Eigen::Vector3d weight = loadFactor * nodeMass(i) * gravity_;
+            Eigen::Vector3d weight;
+            nodeWeight(i, loadFactor, weight);
             results.weight += weight;
-            nodeForce[i] -= weight;
+            external[i] += weight;
             node.clearance = std::numeric_limits<double>::infinity();
             if (contactField_)
             {
                 Eigen::Vector3d normal;
-                const double depth = penetration(state.positions[i], normal, node.clearance);
+                const double depth = penetration(i, state.positions[i], normal, node.clearance);
                 if (depth > 0.0)
-                    node.contactForce = 2.5 * dualLength(i) * contactStiffness_ * depth * std::sqrt(depth) * normal;
-                nodeForce[i] -= node.contactForce;
+                    node.contactForce = 2.5 * dualLength(i) * contactScale_ * depth * std::sqrt(depth) * normal;
+                external[i] += node.contactForce;
                 results.totalContactForce += node.contactForce;
             }
             results.minClearance = std::min(results.minClearance, node.clearance);
             results.minBendRadius = std::min(results.minBendRadius, node.bendRadius);
         }
+        // A hold's force is ∂W_elastic/∂φ minus the external load at its node; its moment ∂W/∂θ of its frame.
+        auto elasticForce = [&](int node) {
+            Eigen::Vector3d force = Eigen::Vector3d::Zero();
+            if (node > 0)
+            {
+                const EdgeTerm edge = edgeTerm(state.positions[node - 1], state.positions[node], state.rotations[node - 1],
+                                               restLength(node - 1), restGamma_[node - 1], stiffnessGamma_);
+                force += edge.rotation * edge.w;
+            }
+            if (node < n)
+            {
+                const EdgeTerm edge = edgeTerm(state.positions[node], state.positions[node + 1], state.rotations[node],
+                                               restLength(node), restGamma_[node], stiffnessGamma_);
+                force -= edge.rotation * edge.w;
+            }
+            return force;
+        };
         if (clamped_[0])
         {
-            const EdgeTerm edge = edgeTerm(state.positions[0], state.positions[1], state.rotations[0], restLength(0),
-                                           restGamma_[0], stiffnessGamma_);
-            results.start.force = nodeForce[0] - edge.rotation * edge.w;
+            results.start.force = elasticForce(0) - external[0];
             const Eigen::Quaterniond clamp = clampFrame(End::Start);
             const BendTerm bend = bendTerm(clamp, state.rotations[0], 0.5 * restLength(0), restOmegaStart_, stiffnessOmega_);
             results.start.moment = clamp.toRotationMatrix() * (bend.aA.transpose() * bend.z);
         }
         if (clamped_[1])
         {
-            const EdgeTerm edge = edgeTerm(state.positions[n - 1], state.positions[n], state.rotations[n - 1],
-                                           restLength(n - 1), restGamma_[n - 1], stiffnessGamma_);
-            results.end.force = nodeForce[n] + edge.rotation * edge.w;
+            results.end.force = elasticForce(n) - external[n];
             const Eigen::Quaterniond clamp = clampFrame(End::Goal);
             const BendTerm bend = bendTerm(state.rotations[n - 1], clamp, 0.5 * restLength(n - 1), restOmegaEnd_, stiffnessOmega_);
             results.end.moment = clamp.toRotationMatrix() * (bend.aB.transpose() * bend.z);
+        }
+        for (std::size_t k = 0; k < holds_.size(); ++k)
+        {
+            const int i = holds_[k].node;
+            ClampReaction reaction;
+            reaction.force = elasticForce(i) - external[i];
+            const Eigen::Quaterniond frame = holdFrame(static_cast<int>(k), state);
+            const BendTerm before = bendTerm(state.rotations[i - 1], frame, 0.5 * restLength(i - 1),
+                                             holdData_[k].restOmegaBefore, stiffnessOmega_);
+            const BendTerm after =
+                bendTerm(frame, state.rotations[i], 0.5 * restLength(i), holdData_[k].restOmegaAfter, stiffnessOmega_);
+            reaction.moment = frame.toRotationMatrix() * (before.aB.transpose() * before.z + after.aA.transpose() * after.z);
+            results.nodeClamps.push_back(reaction);
         }
         return results;
     }

@@ -13,9 +13,18 @@ namespace flexroute
     namespace
     {
         using Clock = std::chrono::steady_clock;
-        // Size of the negative-curvature nudge relative to the step limits: a nudge, not a leap
-        // (larger values made the over-twisted rod test take 3-20x more iterations).
-        constexpr double kCurvatureScale = 0.01;
+        constexpr double kAccept = 1e-4;          // ρ above this accepts a trial
+        constexpr double kShrinkBelow = 0.25;     // ρ below this shrinks the trust region
+        constexpr double kGrowAbove = 0.75;       // ρ above this (at the boundary) grows it
+        constexpr double kBoundaryTolerance = 0.1;  // Moré–Sorensen stops within 10 % of Δ
+        constexpr int kMaxSecularIterations = 20;
+        constexpr double kRoundoffDecrease = 1e-12;  // relative to the energy terms' sizes
+        constexpr double kCollapsedRadius = 1e-7;     // [rad]: a rejected step this small ends the solve
+        // A warm start that needs steps this small is in the wrong basin (typically wedged at a kink of
+        // the contact field, where two obstacles are equally near): give up early, the cold start is better.
+        constexpr double kWarmCollapsedRadius = 1e-4;
+        constexpr double kSquareMillimetresPerSquareMetre = 1.0e6;
+        constexpr double kRelaxFraction = 1e-2;   // positions relaxed to this fraction of the outer residual
 
         double secondsSince(Clock::time_point begin)
         {
@@ -23,14 +32,14 @@ namespace flexroute
         }
 
         /** Marks \e report as stopped when \e stop asks; true then. */
-        bool stopRequested(const StopToken &stop, int iteration, SolveReport &report)
+        bool stopRequested(const StopToken &stop, SolveReport &report)
         {
             const StopReason reason = stop.reason();
             if (reason == StopReason::None)
                 return false;
             report.status = reason == StopReason::Cancelled ? SolveStatus::Cancelled : SolveStatus::TimeLimit;
             report.message = std::string(reason == StopReason::Cancelled ? "cancelled" : "time limit reached") +
-                             " after " + std::to_string(iteration) + " Newton iterations";
+                             " after " + std::to_string(report.iterations) + " Newton iterations";
             return true;
         }
 
@@ -38,6 +47,19 @@ namespace flexroute
         {
             if (!ok)
                 throw InvalidArgument(std::string("solver option ") + name + " " + formatNumber(value) + " is out of range");
+        }
+
+        /** F of the residual: the loads, or EI / L² for an unloaded rod [N]. */
+        double forceScale(const CosseratRod &rod)
+        {
+            const double length = rod.restLength();
+            return std::max(rod.loadScale(), kSquareMillimetresPerSquareMetre * rod.bendingStiffness() / (length * length));
+        }
+
+        /** ‖D s‖ with D² = \e weights. */
+        double weightedNorm(const Eigen::VectorXd &step, const Eigen::VectorXd &weights)
+        {
+            return std::sqrt(weights.dot(step.cwiseAbs2()));
         }
     }  // namespace
 
@@ -49,10 +71,11 @@ namespace flexroute
         requireRange(maxStageIterations >= 1, "maxStageIterations", maxStageIterations);
         requireRange(continuationSteps >= 1, "continuationSteps", continuationSteps);
         requireRange(minLoadIncrement > 0.0 && minLoadIncrement <= 1.0, "minLoadIncrement", minLoadIncrement);
-        requireRange(maxRotationStep > 0.0 && std::isfinite(maxRotationStep), "maxRotationStep", maxRotationStep);
-        requireRange(maxTranslationStep > 0.0 && std::isfinite(maxTranslationStep), "maxTranslationStep", maxTranslationStep);
-        requireRange(armijo > 0.0 && armijo < 0.5, "armijo", armijo);
-        requireRange(maxBacktracks >= 1, "maxBacktracks", maxBacktracks);
+        requireRange(std::isfinite(initialTrustRadius) && initialTrustRadius > 0.0, "initialTrustRadius",
+                     initialTrustRadius);
+        requireRange(std::isfinite(maxTrustRadius) && maxTrustRadius >= initialTrustRadius, "maxTrustRadius",
+                     maxTrustRadius);
+        requireRange(maxRelaxIterations >= 1, "maxRelaxIterations", maxRelaxIterations);
     }
 
     EquilibriumSolver::EquilibriumSolver(SolverOptions options) : options_(options)
@@ -68,119 +91,244 @@ namespace flexroute
             const double scale = rod.isRotationBlock(block) ? 1.0 / rod.blockLength(block) : 1.0;
             sum += (scale * scale) * gradient.segment<3>(3 * block).squaredNorm();
         }
-        const double length = rod.restLength();
-        const double force = std::max(rod.mass() * rod.gravity().norm(), rod.bendingStiffness() / (length * length));
-        return std::sqrt(sum) / force;
+        return std::sqrt(sum) / forceScale(rod);
     }
 
     double EquilibriumSolver::roundoffResidual(const CosseratRod &rod, const RodState &state)
     {
-        const double length = rod.restLength();
-        const double force = std::max(rod.mass() * rod.gravity().norm(), rod.bendingStiffness() / (length * length));
-        return 2.0 * std::sqrt(static_cast<double>(rod.elementCount())) * rod.roundoffForce(state) / force;
+        return 2.0 * std::sqrt(static_cast<double>(rod.elementCount())) * rod.roundoffForce(state) / forceScale(rod);
     }
 
-    void EquilibriumSolver::limitStep(const CosseratRod &rod, Eigen::VectorXd &step) const
+    bool EquilibriumSolver::relax(const CosseratRod &rod, RodState &state, double loadFactor, double tolerance,
+                                  const StopToken &stop, SolveReport &report, double &positionEnergy)
     {
-        double factor = 1.0;
-        for (int block = 0; block < rod.freeBlockCount(); ++block)
+        // With the rotations fixed the energy is convex in the positions (quadratic without a contact
+        // field: one Newton step is exact); Newton with backtracking otherwise. Every evaluation brings
+        // its Hessian along, so an accepted trial needs no second one.
+        Eigen::VectorXd gradient;
+        if (rod.positionBlockCount() == 0)
         {
-            const double size = step.segment<3>(3 * block).norm();
-            const double limit = rod.isRotationBlock(block) ? options_.maxRotationStep
-                                                            : options_.maxTranslationStep * rod.restLength();
-            if (size * factor > limit)
-                factor = limit / size;
+            positionEnergy = rod.assemblePositions(state, loadFactor, gradient, nullptr);
+            return true;
         }
-        step *= factor;
-    }
-
-    Eigen::VectorXd EquilibriumSolver::negativeCurvature(const CosseratRod &rod, const Eigen::VectorXd &gradient) const
-    {
-        // With H = L D Lᵀ and d_k < 0, z = L⁻ᵀ e_k has zᵀHz = d_k < 0: a direction of negative curvature.
-        const Eigen::VectorXd &pivots = factorization_.vectorD();
-        Eigen::Index k = 0;
-        pivots.minCoeff(&k);
-        Eigen::VectorXd direction = Eigen::VectorXd::Unit(pivots.size(), k);
-        factorization_.matrixU().solveInPlace(direction);
-        if (!direction.allFinite())
-            return Eigen::VectorXd::Zero(pivots.size());
-        if (gradient.dot(direction) > 0.0)
-            direction = -direction;
-        // Scale to kCurvatureScale of the step limits; the line search decides how much of it to take.
-        double largest = 0.0;
-        for (int block = 0; block < rod.freeBlockCount(); ++block)
+        const bool quadratic = rod.contactField() == nullptr;
+        const double scale = forceScale(rod);
+        BandedHessian trialHessian;
+        Eigen::VectorXd trialGradient;
+        if (stopRequested(stop, report))
+            return false;
+        auto begin = Clock::now();
+        double energy = rod.assemblePositions(state, loadFactor, gradient, &positionHessian_);
+        report.assemblySeconds += secondsSince(begin);
+        positionEnergy = energy;
+        for (int iteration = 0; iteration < options_.maxRelaxIterations; ++iteration)
         {
-            const double limit = rod.isRotationBlock(block) ? options_.maxRotationStep
-                                                            : options_.maxTranslationStep * rod.restLength();
-            largest = std::max(largest, direction.segment<3>(3 * block).norm() / limit);
-        }
-        return largest > 0.0 ? Eigen::VectorXd(kCurvatureScale / largest * direction) : direction;
-    }
-
-    bool EquilibriumSolver::newtonStep(const CosseratRod &rod, const Eigen::VectorXd &gradient, Eigen::VectorXd &step,
-                                       SolveReport &report)
-    {
-        const auto begin = Clock::now();
-        const int n = hessian_.size();
-        if (analysedSize_ != n)
-        {
-            factorization_.analyzePattern(hessian_.lower());
-            analysedSize_ = n;
-            lastShift_ = 0.0;
-        }
-        Eigen::VectorXd diagonal(n);
-        double largest = 0.0;
-        for (int i = 0; i < n; ++i)
-        {
-            diagonal[i] = hessian_.diagonal(i);
-            largest = std::max(largest, std::abs(diagonal[i]));
-        }
-        const double floor = 1e-12 * std::max(largest, 1e-300);
-        double shift = 0.0;
-        bool found = false;
-        Eigen::VectorXd curvature;
-        for (int attempt = 0; attempt < 40 && !found; ++attempt)
-        {
-            if (attempt > 0)
-            {
-                shift = attempt == 1 ? std::max(1e-10, 0.1 * lastShift_) : 4.0 * shift;
-                for (int i = 0; i < n; ++i)
-                    hessian_.addDiagonal(i, diagonal[i] + shift * std::max(std::abs(diagonal[i]), floor) - hessian_.diagonal(i));
-            }
-            factorization_.factorize(hessian_.lower());
+            if (!std::isfinite(energy) || !gradient.allFinite())
+                return false;
+            const double floor = roundoffResidual(rod, state);
+            const double residual = gradient.norm() / scale;
+            if (residual <= std::max(tolerance, floor))
+                return true;
+            begin = Clock::now();
             ++report.factorizations;
-            const bool factored = factorization_.info() == Eigen::Success;
-            if (factored && attempt == 0 && factorization_.vectorD().minCoeff() < 0.0)
-                curvature = negativeCurvature(rod, gradient);
-            if (!factored || !(factorization_.vectorD().minCoeff() > 0.0))
-                continue;
-            step = -factorization_.solve(gradient);
-            found = step.allFinite() && gradient.dot(step) < 0.0;
+            if (!positionFactor_.factorize(positionHessian_))
+            {
+                report.factorSeconds += secondsSince(begin);
+                return true;  // not convex here (cannot happen with clamps): keep the positions as they are
+            }
+            const Eigen::VectorXd step = -positionFactor_.solve(gradient);
+            report.factorSeconds += secondsSince(begin);
+            const double slope = gradient.dot(step);
+            if (quadratic)
+            {
+                for (int k = 0; k < rod.positionBlockCount(); ++k)
+                    state.positions[rod.positionNode(k)] += step.segment<3>(3 * k);
+                positionEnergy = energy + 0.5 * slope;  // exact for a quadratic: W − ½ gᵀH⁻¹g
+                return true;
+            }
+            double alpha = 1.0;
+            bool accepted = false;
+            RodState trial;
+            double trialEnergy = 0.0;
+            for (int backtrack = 0; backtrack < 30 && !accepted; ++backtrack, alpha *= 0.5)
+            {
+                if (stopRequested(stop, report))
+                    return false;
+                trial = state;
+                for (int k = 0; k < rod.positionBlockCount(); ++k)
+                    trial.positions[rod.positionNode(k)] += alpha * step.segment<3>(3 * k);
+                begin = Clock::now();
+                trialEnergy = rod.assemblePositions(trial, loadFactor, trialGradient, &trialHessian);
+                report.lineSearchSeconds += secondsSince(begin);
+                accepted = std::isfinite(trialEnergy) &&
+                           (trialEnergy <= energy + kAccept * alpha * slope ||
+                            (-slope < kRoundoffDecrease * std::abs(energy) && trialGradient.norm() < gradient.norm()));
+            }
+            if (!accepted)
+                return true;  // a kink of the distance field stops the relaxation: keep the best positions
+            state = std::move(trial);
+            energy = trialEnergy;
+            positionEnergy = energy;
+            std::swap(gradient, trialGradient);
+            std::swap(positionHessian_, trialHessian);
         }
-        lastShift_ = shift;
-        if (shift > 0.0)
+        return true;
+    }
+
+    bool EquilibriumSolver::trialEnergy(const CosseratRod &rod, RodState &trial, double loadFactor, double tolerance,
+                                        const StopToken &stop, SolveReport &report, double &energy)
+    {
+        double positionEnergy = 0.0;
+        if (!relax(rod, trial, loadFactor, tolerance, stop, report, positionEnergy))
+        {
+            energy = std::numeric_limits<double>::infinity();
+            return !report.stopped();
+        }
+        const auto begin = Clock::now();
+        energy = positionEnergy + rod.rotationEnergy(trial, loadFactor);
+        report.lineSearchSeconds += secondsSince(begin);
+        if (!std::isfinite(energy))
+            energy = std::numeric_limits<double>::infinity();
+        return true;
+    }
+
+    bool EquilibriumSolver::trustRegionStep(const Eigen::VectorXd &gradient, const Eigen::VectorXd &weights,
+                                            double radius, Eigen::VectorXd &step, SolveReport &report)
+    {
+        // Moré–Sorensen: the λ >= 0 with H + λD² positive definite and ‖D s(λ)‖ = Δ (or λ = 0 inside),
+        // by Newton's method on 1/‖Ds(λ)‖ − 1/Δ, safeguarded by a bracket [lower, upper] whose lower end
+        // rises with the Rayleigh quotient of each failed factorisation's negative-curvature vector.
+        const auto begin = Clock::now();
+        Eigen::VectorXd curvature;  // a direction of non-positive curvature from the last failed factorisation
+        double lower = 0.0;
+        double upper = std::numeric_limits<double>::infinity();
+        bool haveStep = false;
+        bool triedZero = false;
+        auto factorAt = [&](double shift) {
+            ++report.factorizations;
+            return factor_.factorize(hessian_, shift * weights);
+        };
+        double gradientScale = 0.0;  // ‖D⁻¹g‖: λ ≈ ‖D⁻¹g‖ / Δ when the Hessian is negligible
+        for (int i = 0; i < gradient.size(); ++i)
+            gradientScale += gradient[i] * gradient[i] / weights[i];
+        gradientScale = std::sqrt(gradientScale);
+        double lambda = lastLambda_;  // the previous step's λ: usually close
+        for (int iteration = 0; iteration < kMaxSecularIterations; ++iteration)
+        {
+            triedZero = triedZero || lambda == 0.0;
+            if (!factorAt(lambda))
+            {
+                curvature = factor_.negativeCurvature();
+                const double quotient = weights.dot(curvature.cwiseAbs2());
+                const double raise = quotient > 0.0 && curvature.allFinite() ? -factor_.failedPivot() / quotient : 0.0;
+                lower = std::max(lower, lambda + raise);
+                if (std::isfinite(upper))
+                    lambda = std::max(0.5 * (lower + upper), lower * (1.0 + 1e-6));
+                else
+                    lambda = std::max({1.1 * lower + 1e-12 * gradientScale / radius, 4.0 * lambda, 1e-3 * gradientScale / radius});
+                haveStep = false;
+                continue;
+            }
+            step = -factor_.solve(gradient);
+            haveStep = true;
+            const double norm = weightedNorm(step, weights);
+            if (lambda == 0.0 && norm <= radius)
+                break;  // the Newton step is inside
+            if (std::abs(norm - radius) <= kBoundaryTolerance * radius)
+                break;
+            if (norm < radius)
+                upper = lambda;
+            else
+                lower = lambda;
+            if (norm < radius && !triedZero)
+            {
+                lambda = 0.0;  // maybe no shift is needed at all
+                continue;
+            }
+            if (std::isfinite(upper) && upper - lower <= 1e-9 * upper)
+                break;  // hard case: λ is pinned at the bottom of the positive definite range
+            const Eigen::VectorXd y = weights.cwiseProduct(step);
+            const Eigen::VectorXd t = factor_.solve(y);
+            double next = lambda + norm * norm * (norm - radius) / (radius * y.dot(t));
+            if (!(next > lower && next < upper))
+                next = std::isfinite(upper) ? 0.5 * (lower + upper) : std::max(4.0 * lambda, 1e-3 * gradientScale / radius);
+            lambda = next;
+            haveStep = false;
+        }
+        if (!haveStep)
+        {
+            // Out of iterations between two λ: take the safe (positive definite) upper one.
+            if (!std::isfinite(upper) || !factorAt(upper))
+            {
+                report.factorSeconds += secondsSince(begin);
+                return false;
+            }
+            lambda = upper;
+            step = -factor_.solve(gradient);
+        }
+        const double norm = weightedNorm(step, weights);
+        if (curvature.size() == step.size() && norm < (1.0 - kBoundaryTolerance) * radius)
+        {
+            // Hard case: move along the negative curvature to the boundary, downhill.
+            const double a = weights.dot(curvature.cwiseAbs2());
+            if (a > 0.0 && curvature.allFinite())
+            {
+                const double b = 2.0 * weights.dot(step.cwiseProduct(curvature));
+                const double c = norm * norm - radius * radius;
+                const double root = std::sqrt(b * b - 4.0 * a * c);
+                const double tauPlus = (-b + root) / (2.0 * a);
+                const double tauMinus = (-b - root) / (2.0 * a);
+                const double tau = gradient.dot(curvature) <= 0.0 ? tauPlus : tauMinus;
+                step += tau * curvature;
+            }
+        }
+        lastLambda_ = lambda;
+        if (lambda > 0.0)
             ++report.shifts;
-        if (found && curvature.size() == step.size())
-            step += curvature;
         report.factorSeconds += secondsSince(begin);
-        return found;
+        return step.allFinite();
     }
 
     bool EquilibriumSolver::newton(const CosseratRod &rod, RodState &state, double loadFactor, double tolerance,
                                    int maxIterations, const StopToken &stop, SolveReport &report)
     {
+        const double collapsed = report.warmStart && options_.coldFallback ? kWarmCollapsedRadius : kCollapsedRadius;
         Eigen::VectorXd gradient;
         Eigen::VectorXd step;
         if (hessian_.size() != rod.dofCount())
             hessian_ = BandedHessian(rod.freeBlockCount());
-        double previous = std::numeric_limits<double>::infinity();
-        for (int iteration = 0;; ++iteration)
+        // D²: each block by its length over the rod's; positions in units of the rod's length (a
+        // displacement of L counts as a turn of 1 rad), so that a small region also keeps the
+        // relaxed positions close.
+        const double length = rod.restLength();
+        Eigen::VectorXd weights(rod.dofCount());
+        for (int block = 0; block < rod.freeBlockCount(); ++block)
         {
-            if (stopRequested(stop, report.iterations, report))
+            const double share = rod.blockLength(block) / length;
+            weights.segment<3>(3 * block).setConstant(rod.isRotationBlock(block) ? share : share / (length * length));
+        }
+        // Start: consistent with the holds, positions relaxed.
+        state = rod.update(state, Eigen::VectorXd::Zero(rod.dofCount()));
+        double energy = 0.0;
+        // Positions are relaxed to a fraction of the current residual (an inexact relaxation only makes
+        // the full Newton step carry position components; the convergence test is on the full gradient).
+        double relaxTolerance = std::max(0.1 * tolerance, kRelaxFraction);
+        if (!trialEnergy(rod, state, loadFactor, relaxTolerance, stop, report, energy))
+            return false;
+        double radius = options_.initialTrustRadius;
+        double previous = std::numeric_limits<double>::infinity();
+        lastLambda_ = 0.0;
+        for (;;)
+        {
+            if (stopRequested(stop, report))
                 return false;
             auto begin = Clock::now();
-            const double energy = rod.assemble(state, loadFactor, gradient, &hessian_);
+            EnergyParts parts;
+            energy = rod.assemble(state, loadFactor, gradient, &hessian_, &parts);
             report.assemblySeconds += secondsSince(begin);
+            // Energies below this are noise: the terms' sizes times ~1e-12.
+            const double energyScale = std::abs(parts.stretchShear) + std::abs(parts.bendTwist) + std::abs(parts.gravity) +
+                                       std::abs(parts.loads) + std::abs(parts.contact) + 1e-300;
             const double residual = EquilibriumSolver::residual(rod, gradient);
             report.residual = residual;
             if (!std::isfinite(energy) || !std::isfinite(residual))
@@ -192,51 +340,64 @@ namespace flexroute
             const double floor = roundoffResidual(rod, state);
             if (residual <= tolerance || (residual <= floor && previous <= 100.0 * floor))
                 return true;
-            previous = residual;
-            if (iteration >= maxIterations)
+            relaxTolerance = std::max(0.1 * tolerance, kRelaxFraction * residual);
+            if (report.iterations >= maxIterations)
             {
                 report.status = SolveStatus::MaxIterations;
-                report.message = "no convergence after " + std::to_string(iteration) + " iterations (residual " +
+                report.message = "no convergence after " + std::to_string(report.iterations) + " iterations (residual " +
                                  formatNumber(residual) + ")";
                 return false;
             }
-            if (!newtonStep(rod, gradient, step, report))
-            {
-                report.status = SolveStatus::LineSearchFailed;
-                report.message = "no descent direction (residual " + formatNumber(residual) + ")";
-                return false;
-            }
-            limitStep(rod, step);
-            const double slope = gradient.dot(step);
-            begin = Clock::now();
             bool accepted = false;
             RodState trial;
-            if (-slope < 1e-12 * (1.0 + std::abs(energy)))
+            while (!accepted)
             {
-                // Round-off regime: energy differences are noise; judge the full step by its residual.
-                trial = rod.update(state, step);
-                Eigen::VectorXd trialGradient;
-                rod.assemble(trial, loadFactor, trialGradient, nullptr);
-                accepted = EquilibriumSolver::residual(rod, trialGradient) < residual;
-            }
-            double alpha = 1.0;
-            for (int backtrack = 0; !accepted && backtrack < options_.maxBacktracks; ++backtrack, alpha *= 0.5)
-            {
-                if (stopRequested(stop, report.iterations, report))
+                if (!trustRegionStep(gradient, weights, radius, step, report))
+                {
+                    report.status = SolveStatus::LineSearchFailed;
+                    report.message = "no trust-region step (residual " + formatNumber(residual) + ")";
                     return false;
-                trial = rod.update(state, alpha * step);
-                const double trialEnergy = rod.energy(trial, loadFactor);
-                accepted = std::isfinite(trialEnergy) && trialEnergy <= energy + options_.armijo * alpha * slope;
+                }
+                const double stepNorm = weightedNorm(step, weights);
+                const double predicted = -(gradient.dot(step) + 0.5 * step.dot(hessian_.multiply(step)));
+                trial = rod.update(state, step);
+                double trialValue = 0.0;
+                if (!trialEnergy(rod, trial, loadFactor, relaxTolerance, stop, report, trialValue) || report.stopped())
+                    return false;
+                double ratio = 0.0;
+                if (predicted < kRoundoffDecrease * energyScale)
+                {
+                    // Round-off regime: energy differences are noise; judge the step by its residual.
+                    if (stopRequested(stop, report))
+                        return false;
+                    Eigen::VectorXd trialGradient;
+                    begin = Clock::now();
+                    rod.assemble(trial, loadFactor, trialGradient, nullptr);
+                    report.lineSearchSeconds += secondsSince(begin);
+                    accepted = std::isfinite(trialValue) && EquilibriumSolver::residual(rod, trialGradient) < residual;
+                    ratio = accepted ? 1.0 : -1.0;
+                }
+                else
+                {
+                    ratio = (energy - trialValue) / predicted;
+                    accepted = std::isfinite(trialValue) && ratio > kAccept;
+                }
+                if (!(ratio >= kShrinkBelow))
+                    radius = 0.25 * std::min(radius, stepNorm);
+                else if (ratio > kGrowAbove && stepNorm > (1.0 - 2.0 * kBoundaryTolerance) * radius)
+                    radius = std::min(2.0 * radius, options_.maxTrustRadius);
+                if (!accepted && radius < collapsed)
+                {
+                    if (residual <= 10.0 * floor)
+                        return true;  // converged to round-off: no step lowers the residual
+                    report.status = SolveStatus::LineSearchFailed;
+                    report.message = "trust region collapsed (residual " + formatNumber(residual) +
+                                     "): no step of " + formatNumber(collapsed) +
+                                     " rad lowers the energy (a kink of the contact field?)";
+                    return false;
+                }
             }
-            report.lineSearchSeconds += secondsSince(begin);
-            if (!accepted && residual <= 10.0 * floor)
-                return true;  // converged to round-off: no step can lower the energy measurably
-            if (!accepted)
-            {
-                report.status = SolveStatus::LineSearchFailed;
-                report.message = "line search failed (residual " + formatNumber(residual) + ")";
-                return false;
-            }
+            previous = residual;
             state = std::move(trial);
             ++report.iterations;
         }
@@ -259,20 +420,28 @@ namespace flexroute
         const auto begin = Clock::now();
         const double contactBefore = rod.contactQuerySeconds();
         SolveReport report;
+        if (!rod.holdsAnyPosition())
+        {
+            report.status = SolveStatus::LineSearchFailed;
+            report.message = "the rod is held nowhere (both ends free, no node hold): no equilibrium";
+            report.totalSeconds = secondsSince(begin);
+            return report;
+        }
         RodState converged = rod.initialState();
         double load = 0.0;
-        // Without weight there is nothing to ramp: one stage with the whole budget.
-        double increment = rod.mass() * rod.gravity().norm() > 0.0 ? 1.0 / options_.continuationSteps : 1.0;
+        // Without loads there is nothing to ramp: one stage with the whole budget.
+        double increment = rod.loadScale() > 0.0 ? 1.0 / options_.continuationSteps : 1.0;
         bool failed = false;
         while (load < 1.0 && !failed)
         {
             const double target = std::min(1.0, load + increment);
             const bool last = target >= 1.0;
             const int remaining = options_.maxIterations - report.iterations;
-            const int budget = increment >= 1.0 ? remaining : std::min(options_.maxStageIterations, remaining);
+            const int budget = increment >= 1.0 ? options_.maxIterations
+                                                : report.iterations + std::min(options_.maxStageIterations, remaining);
             RodState trial = converged;
             const int before = report.iterations;
-            if (budget > 0 &&
+            if (remaining > 0 &&
                 newton(rod, trial, target, last ? options_.tolerance : options_.stageTolerance, budget, stop, report))
             {
                 converged = std::move(trial);
@@ -296,7 +465,7 @@ namespace flexroute
             if (!failed && increment < options_.minLoadIncrement)
             {
                 report.status = SolveStatus::ContinuationFailed;
-                report.message = "gravity continuation stalled at load " + formatNumber(load) + ": " + report.message;
+                report.message = "load continuation stalled at load " + formatNumber(load) + ": " + report.message;
                 failed = true;
             }
         }
@@ -318,12 +487,12 @@ namespace flexroute
         SolveReport report;
         report.warmStart = true;
         RodState state = rod.state();
-        if (newton(rod, state, 1.0, options_.tolerance, options_.maxIterations, stop, report))
+        if (rod.holdsAnyPosition() && newton(rod, state, 1.0, options_.tolerance, options_.maxIterations, stop, report))
         {
             report.status = SolveStatus::Converged;
             finish(rod, state, 1.0, report);
         }
-        else if (options_.coldFallback && !report.stopped())
+        else if (options_.coldFallback && !report.stopped() && rod.holdsAnyPosition())
         {
             SolveReport cold = solve(rod, stop);
             cold.iterations += report.iterations;
@@ -334,6 +503,11 @@ namespace flexroute
         }
         else
         {
+            if (!rod.holdsAnyPosition() && !report.stopped())
+            {
+                report.status = SolveStatus::LineSearchFailed;
+                report.message = "the rod is held nowhere (both ends free, no node hold): no equilibrium";
+            }
             const std::string message = report.message;
             finish(rod, rod.state(), 1.0, report);
             report.message = message;

@@ -8,6 +8,8 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
+#include "flexroute/common/Constants.h"
+
 namespace flexroute
 {
     namespace rotation
@@ -42,7 +44,7 @@ namespace flexroute
                     return Eigen::Quaterniond::Identity();
                 // Antiparallel: any half turn about a perpendicular axis.
                 Eigen::Vector3d perpendicular = from.unitOrthogonal();
-                return Eigen::Quaterniond(Eigen::AngleAxisd(3.14159265358979323846, perpendicular));
+                return Eigen::Quaterniond(Eigen::AngleAxisd(kPi, perpendicular));
             }
             return Eigen::Quaterniond(Eigen::AngleAxisd(std::atan2(sine, cosine), axis / sine));
         }
@@ -62,6 +64,41 @@ namespace flexroute
             frame.col(1) = tangent.cross(d1);
             frame.col(2) = tangent;
             return Eigen::Quaterniond(frame).normalized();
+        }
+
+        /** \brief The rotation vector ψ of unit \e q (|ψ| <= π), q taken with non-negative real part. */
+        inline Eigen::Vector3d log(Eigen::Quaterniond q)
+        {
+            if (q.w() < 0.0)
+                q.coeffs() = -q.coeffs();
+            const double s = q.vec().norm();
+            // 2 atan2(s, w) / s, by its series below 1e-6 (relative error < 1e-12).
+            const double factor = s < 1e-6 ? 2.0 / q.w() * (1.0 - s * s / (3.0 * q.w() * q.w())) : 2.0 * std::atan2(s, q.w()) / s;
+            return factor * q.vec();
+        }
+
+        /** \brief J_l(ψ)⁻¹ of SO(3): log(exp(ω) exp(ψ)) = ψ + J_l(ψ)⁻¹ ω + O(ω²). */
+        inline Eigen::Matrix3d leftJacobianInverse(const Eigen::Vector3d &psi)
+        {
+            const double angle = psi.norm();
+            const Eigen::Matrix3d k = skew(psi);
+            // 1/θ² − (1 + cos θ) / (2 θ sin θ), by its series 1/12 + θ²/720 below 1e-3.
+            const double c = angle < 1e-3 ? 1.0 / 12.0 + angle * angle / 720.0
+                                          : 1.0 / (angle * angle) - (1.0 + std::cos(angle)) / (2.0 * angle * std::sin(angle));
+            return Eigen::Matrix3d::Identity() - 0.5 * k + c * k * k;
+        }
+
+        /** \brief The angle [rad] of the twist of \e q about the body axis e3 (swing-twist split), in (−π, π]. */
+        inline double twistAngle(const Eigen::Quaterniond &q)
+        {
+            if (q.z() == 0.0 && q.w() == 0.0)
+                return kPi;
+            double angle = 2.0 * std::atan2(q.z(), q.w());
+            if (angle > kPi)
+                angle -= 2.0 * kPi;
+            if (angle <= -kPi)
+                angle += 2.0 * kPi;
+            return angle;
         }
 
         /** \brief p̄_a p_b taken in the hemisphere of non-negative real part. */

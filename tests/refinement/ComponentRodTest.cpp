@@ -1,4 +1,4 @@
-// rodPropertiesOf: a scenario component's material (SI) and radius (mm) as the rod's SI properties.
+// rodPropertiesOf: a scenario component's material (SI, as quoted) and radius (mm) as the rod's properties.
 
 #include <cmath>
 
@@ -27,7 +27,7 @@ namespace
 TEST(ComponentRod, ComponentMaterialAndRadiusConvertToSI)
 {
     const RodProperties properties = rodPropertiesOf(hoseComponent());
-    EXPECT_DOUBLE_EQ(properties.radius, 0.0172);
+    EXPECT_DOUBLE_EQ(properties.radius, 17.2);  // mm, like every length of the rod's API
     EXPECT_DOUBLE_EQ(properties.bendingStiffness, 0.48);
     EXPECT_DOUBLE_EQ(properties.effectiveTorsionalStiffness(), 0.48 / 1.3);
     EXPECT_FALSE(properties.axialStiffness.has_value());

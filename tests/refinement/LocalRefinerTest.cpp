@@ -49,9 +49,22 @@ namespace flexroute
 
         struct HoseOverBox
         {
-            CosseratRod rod{straight(40), test::hose(kRadius), true};
-            HoseOverBox() { rod.setContactField(&boxBelow()); }
+            CosseratRod rod;
+            explicit HoseOverBox(RodProperties properties = test::hose(kRadius)) : rod(straight(40), properties, true)
+            {
+                rod.setContactField(&boxBelow());
+            }
         };
+
+        /** The hose with a steel-braid reinforcement: EA = 1.2e6 N (GA follows), so that a 4.5 %
+            shorter rest length tensions it (54 kN) straight; with the solid section's default EA of
+            6.5 kN the same stretch sags 1 mm and would touch the box. */
+        RodProperties braidedHose()
+        {
+            RodProperties properties = test::hose(kRadius);
+            properties.axialStiffness = 1.2e6;
+            return properties;
+        }
 
         void expectRefined(const RefinementResult &result)
         {
@@ -188,8 +201,8 @@ namespace flexroute
     {
         // One bend and one clearance constraint per node: smooth wherever no node is in contact (the
         // contact penalty bends the node clearances sharply, see docs/refinement.md). At λ = 0.955
-        // the tensioned hose hangs clear of the box; the checker compares f and all 82 constraints.
-        HoseOverBox setup;
+        // the tensioned (braided) hose hangs clear of the box; the checker compares f and all 82 constraints.
+        HoseOverBox setup(braidedHose());
         setup.rod.setLengthScale(0.955);
         LocalRefinerOptions options;
         options.gravityStages = 1;

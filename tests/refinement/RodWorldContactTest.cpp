@@ -36,7 +36,7 @@ TEST(RodWorldContact, RodOnAWorldBoxMatchesTheAnalyticBox)
     RodProperties properties;
     properties.bendingStiffness = 0.48;
     properties.massPerLength = 0.49;
-    properties.radius = 0.005;
+    properties.radius = 5.0;  // mm
     EquilibriumSolver solver;
     CosseratRod onWorld(line, properties, false);
     onWorld.setContactField(&worldField);

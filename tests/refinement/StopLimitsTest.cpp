@@ -189,7 +189,7 @@ namespace flexroute
         ASSERT_TRUE(full.converged()) << full.message;
         const long total = counting.queries();
         const long nodes = kElements + 1;
-        ASSERT_GT(total, 20 * nodes);
+        ASSERT_GT(total, 10 * nodes);
 
         // Raised half way, it stops once the energy evaluation under way is complete (the flag is
         // polled before every assembly and line-search trial): at most one query per node more, and

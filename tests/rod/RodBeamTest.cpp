@@ -25,7 +25,7 @@ namespace
         if (reportOut)
             *reportOut = report;
         const int node = cantilever ? elements : elements / 2;
-        return -rod.state().positions[node].z() / kLength;
+        return -rod.state().positions[node].z() / (1000.0 * kLength);
     }
 }  // namespace
 
@@ -37,8 +37,8 @@ TEST(RodBeam, CantileverUnderOwnWeightSmallDeflection)
 
 TEST(RodBeam, ClampedClampedUnderOwnWeightSmallDeflection)
 {
-    // Valid while the midspan deflection is below 0.4 sqrt(EI/EA): with the default EA cap of
-    // 1e3 EI/h² that is 1.3e-4 L; α = 5e-3 gives 1.3e-5 L.
+    // Valid while the midspan deflection is below 0.4 sqrt(EI/EA): with the solid section's EA
+    // (r = 5 mm) that is 0.4 r / 2 = 1e-3 L; α = 5e-3 gives 1.3e-5 L.
     const double alpha = 5e-3;
     EXPECT_NEAR(deflection(alpha, 100, false), alpha / 384.0, 0.01 * alpha / 384.0);
 }

@@ -22,7 +22,7 @@ namespace
         properties.axialStiffness = 400.0;
         properties.shearStiffness = 150.0;
         properties.massPerLength = 2.0;
-        properties.radius = 0.01;
+        properties.radius = 10.0;
         properties.contactStiffness = 2.0e5;
         return properties;
     }
@@ -100,10 +100,10 @@ TEST(RodDerivatives, GradientAndHessianMatchFiniteDifferencesWithClampsTwistGrav
     std::mt19937 random(7);
     for (int trial = 0; trial < 3; ++trial)
     {
-        const RodState state = randomState(rod, random, 0.004, 0.3);
+        const RodState state = randomState(rod, random, 4.0, 0.3);
         int touching = 0;
         for (const Eigen::Vector3d &p : state.positions)
-            touching += floor.query(1000.0 * p).distance < 10.0 ? 1 : 0;
+            touching += floor.query(p).distance < 10.0 ? 1 : 0;
         ASSERT_GT(touching, 0);
         checkDerivatives(rod, state);
     }
@@ -114,9 +114,9 @@ TEST(RodDerivatives, GradientAndHessianMatchForFreeEndsAndStraightRest)
     CosseratRod rod(curvedLine(6), testProperties(), false);
     rod.setClamped(CosseratRod::End::Goal, false);
     std::mt19937 random(11);
-    checkDerivatives(rod, randomState(rod, random, 0.01, 0.5));
+    checkDerivatives(rod, randomState(rod, random, 10.0, 0.5));
     rod.setClamped(CosseratRod::End::Start, false);
-    checkDerivatives(rod, randomState(rod, random, 0.01, 0.5));
+    checkDerivatives(rod, randomState(rod, random, 10.0, 0.5));
 }
 
 TEST(RodDerivatives, ElasticEnergyIsInvariantUnderRigidMotions)
@@ -125,12 +125,12 @@ TEST(RodDerivatives, ElasticEnergyIsInvariantUnderRigidMotions)
     rod.setClamped(CosseratRod::End::Start, false);
     rod.setClamped(CosseratRod::End::Goal, false);
     std::mt19937 random(3);
-    const RodState state = randomState(rod, random, 0.01, 0.4);
+    const RodState state = randomState(rod, random, 10.0, 0.4);
     EnergyParts before;
     rod.energy(state, 1.0, &before);
     ASSERT_GT(before.elastic(), 1e-3);
     const Eigen::Quaterniond turn(Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
-    const Eigen::Vector3d shift(0.4, -1.2, 2.5);
+    const Eigen::Vector3d shift(400.0, -1200.0, 2500.0);  // mm
     RodState moved = state;
     for (Eigen::Vector3d &p : moved.positions)
         p = turn * p + shift;

@@ -1,4 +1,5 @@
-// Units and defaults: the rod's SI properties, its defaults and caps, and millimetre results.
+// Units and defaults: the rod's properties (section constants as quoted, radius in mm), its physical
+// defaults (no cap), and millimetre / N / N mm results.
 
 #include <gtest/gtest.h>
 
@@ -6,16 +7,17 @@
 #include "flexroute/rod/CosseratRod.h"
 #include "flexroute/rod/EquilibriumSolver.h"
 #include "flexroute/common/Errors.h"
+#include "flexroute/materials/ElasticMaterial.h"
 
 using namespace flexroute;
 
 namespace
 {
-    /** The EPDM coolant hose of the paper's Fig. 7 in SI units: r 17.2 mm, EI 0.48 N m², 0.49 kg/m. */
+    /** The EPDM coolant hose of the paper's Fig. 7: r 17.2 mm, EI 0.48 N m², 0.49 kg/m. */
     RodProperties hoseProperties()
     {
         RodProperties properties;
-        properties.radius = 0.0172;  // m
+        properties.radius = 17.2;  // mm
         properties.bendingStiffness = 0.48;
         properties.torsionalStiffness = 0.0;  // absent: EI / 1.3
         properties.massPerLength = 0.49;
@@ -49,31 +51,57 @@ TEST(RodProperties, BadInputIsRejectedWithTheOffendingValue)
                  InvalidArgument);
 }
 
-TEST(RodProperties, DefaultsAndCapsFollowTheDocumentedRule)
+TEST(RodProperties, AbsentStiffnessesAreThoseOfTheSolidSectionAndGivenOnesAreUsedAsGiven)
 {
+    // Replaces the test of the former cap EA = GA = 1e3 EI / h² (an unphysical default that set the sag).
     RodProperties properties = hoseProperties();
     CosseratRod rod(test::straightLine(500.0, 50), properties, true);
-    const double h = 0.01;  // m
-    EXPECT_NEAR(rod.axialStiffness(), 1e3 * 0.48 / (h * h), 1e-6 * rod.axialStiffness());
-    EXPECT_DOUBLE_EQ(rod.shearStiffness(), rod.axialStiffness());
-    properties.axialStiffness = 4.0e3;  // softer than the cap: used as given
-    properties.shearStiffness = 1.0e12;  // stiffer than the cap: capped
-    CosseratRod soft(test::straightLine(500.0, 50), properties, true);
-    EXPECT_DOUBLE_EQ(soft.axialStiffness(), 4.0e3);
-    EXPECT_NEAR(soft.shearStiffness(), 1e3 * 0.48 / (h * h), 1e-6 * soft.shearStiffness());
+    // Solid circle of r = 17.2 mm with EI = 0.48 N m²: E = EI / (π r⁴ / 4), EA = E π r² = 4 EI / r².
+    const double r = 0.0172;  // m
+    const double e = 0.48 / (M_PI * std::pow(r, 4) / 4.0);
+    EXPECT_NEAR(rod.axialStiffness(), e * M_PI * r * r, 1e-9 * rod.axialStiffness());
+    // GJ = EI / 1.3 means ν = 0.3: G = E / 2.6, GA = κ G A with Cowper's κ = 6 (1 + ν) / (7 + 6ν).
+    EXPECT_NEAR(rod.torsionalStiffness(), 0.48 / 1.3, 1e-15);
+    EXPECT_NEAR(rod.shearStiffness(), 7.8 / 8.8 * e / 2.6 * M_PI * r * r, 1e-9 * rod.shearStiffness());
+    properties.axialStiffness = 4.0e3;   // used as given
+    properties.shearStiffness = 1.0e12;  // used as given (no cap: a stiff section is solved as it is)
+    CosseratRod given(test::straightLine(500.0, 50), properties, true);
+    EXPECT_DOUBLE_EQ(given.axialStiffness(), 4.0e3);
+    EXPECT_DOUBLE_EQ(given.shearStiffness(), 1.0e12);
     // Contact stiffness: the weight per length gives a penetration of 1 % of the radius.
     const double q = 0.49 * 9.81;
-    EXPECT_NEAR(std::pow(q / (2.5 * rod.contactStiffness()), 2.0 / 3.0), 0.01 * 0.0172, 1e-12);
+    EXPECT_NEAR(std::pow(q / (2.5 * rod.contactStiffness()), 2.0 / 3.0), 0.01 * r, 1e-12);
+}
+
+TEST(RodProperties, FromMaterialFollowsTheSection)
+{
+    ElasticMaterial epdm;
+    epdm.youngsModulus = 5.0e6;
+    epdm.poissonsRatio = 0.49;
+    epdm.density = 1200.0;
+    const RodProperties properties = RodProperties::fromMaterial(epdm, CircularSection{5.0, 0.0});
+    EXPECT_EQ(properties.radius, 5.0);
+    EXPECT_NEAR(properties.bendingStiffness, 5.0e6 * M_PI * std::pow(0.005, 4) / 4.0, 1e-15);
+    EXPECT_NEAR(*properties.axialStiffness, 5.0e6 * M_PI * 25e-6, 1e-9);
+    EXPECT_NEAR(properties.massPerLength, 1200.0 * M_PI * 25e-6, 1e-15);
+    // The solid-section defaults of EI and GJ alone reproduce the material's EA and GA.
+    RodProperties bare;
+    bare.bendingStiffness = properties.bendingStiffness;
+    bare.torsionalStiffness = properties.torsionalStiffness;
+    bare.radius = 5.0;
+    EXPECT_NEAR(bare.effectiveAxialStiffness(), *properties.axialStiffness, 1e-9 * *properties.axialStiffness);
+    EXPECT_NEAR(bare.effectiveShearStiffness(), *properties.shearStiffness, 1e-9 * *properties.shearStiffness);
 }
 
 TEST(RodProperties, MillimetreResultsOfACantileverMatchTheSIFormula)
 {
-    // 400 mm cantilever of the hose: tip deflection q L⁴ / (8 EI) with L in m, reported in mm.
+    // 400 mm cantilever of the hose: tip deflection q L⁴ / (8 EI) with L in m, reported in mm;
+    // reactions in N and N mm.
     RodProperties properties = hoseProperties();
     properties.massPerLength = 0.002;  // light enough for the linear formula (α = qL³/EI ≈ 2.6e-3)
     CosseratRod rod(test::straightLine(400.0, 100), properties, false);
     rod.setClamped(CosseratRod::End::Goal, false);
-    EXPECT_NEAR(rod.restLength(), 0.4, 1e-15);
+    EXPECT_NEAR(rod.restLength(), 400.0, 1e-12);
     EXPECT_NEAR(rod.mass(), 0.002 * 0.4, 1e-15);
     EquilibriumSolver solver;
     ASSERT_TRUE(solver.solve(rod).converged());
@@ -82,12 +110,13 @@ TEST(RodProperties, MillimetreResultsOfACantileverMatchTheSIFormula)
     const double expected = q * std::pow(0.4, 4) / (8.0 * 0.48) * 1000.0;  // mm
     EXPECT_NEAR(-results.nodes.back().position.z(), expected, 0.01 * expected);
     EXPECT_NEAR(results.nodes.back().position.x(), 400.0, 1e-3);
-    // Clamp reaction: the weight (N) and the moment q L² / 2 (N m).
+    // Clamp reaction: the weight (N) and the moment q L² / 2 (N mm).
     EXPECT_NEAR(results.start.force.z(), q * 0.4, 1e-6 * q * 0.4);
-    EXPECT_NEAR(results.start.moment.norm(), q * 0.4 * 0.4 / 2.0, 1e-3 * q * 0.08);
+    EXPECT_NEAR(results.start.moment.norm(), 1e3 * q * 0.4 * 0.4 / 2.0, 1e-3 * 1e3 * q * 0.08);
+    EXPECT_NEAR(rod.state().positions.back().z(), results.nodes.back().position.z(), 0.0);  // the state is in mm too
     // Length scale: rest lengths scale, the clamp stays.
     rod.setLengthScale(1.1);
-    EXPECT_NEAR(rod.restLength(), 0.44, 1e-15);
+    EXPECT_NEAR(rod.restLength(), 440.0, 1e-12);
     ASSERT_TRUE(solver.solveWarm(rod).converged());
     EXPECT_EQ(rod.state().positions.front(), Eigen::Vector3d::Zero());
     EXPECT_NEAR(rod.results().nodes.back().position.x(), 440.0, 0.5);

@@ -45,7 +45,7 @@ TEST(RodRestState, RestCurvatureOfAnArcIsOneOverRadius)
     CosseratRod rod(bentRoute(60), test::hose(17.2), true);
     const RodResults results = rod.results(0.0);
     // Node 20 lies inside the first arc (s = 100 .. 178.5 mm with cells of 8.18 mm): κ = 1/50 per mm.
-    const double cell = rod.restLength() * 1000.0 / 60.0;
+    const double cell = rod.restLength() / 60.0;
     const int node = static_cast<int>(std::ceil(100.0 / cell)) + 2;
     ASSERT_LT(node * cell, 100.0 + 50.0 * M_PI / 2.0 - cell);
     // The discrete form (2/ĥ) sin(θ/2) with θ = ĥ/R is within (ĥ/R)²/24 of 1/R.
@@ -84,7 +84,7 @@ TEST(RodRestState, RodFromARouteStartsOnTheRouteAtRest)
         EXPECT_NEAR((line.nodes[i] - route.evaluate(length * i / 46.0).position).norm(), 0.0, 1e-9);
     EXPECT_NEAR((line.endTangent - Eigen::Vector3d::UnitY()).norm(), 0.0, 1e-12);
     CosseratRod rod(line, test::hose(17.2), true);
-    EXPECT_NEAR(rod.restLength(), length * 1e-3, 1e-15);
+    EXPECT_NEAR(rod.restLength(), length, 1e-12);
     EXPECT_EQ(rod.energy(rod.initialState(), 0.0), 0.0);
     // Mid-arc node (s = 100 + 39.3 mm = node 23.2 → node 23): κ = 1/50 mm⁻¹ to the discrete form's (ĥ/R)²/24.
     EXPECT_NEAR(rod.results(0.0).nodes[23].curvature, 1.0 / 50.0, 1e-3 / 50.0);

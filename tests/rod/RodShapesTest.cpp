@@ -26,13 +26,13 @@ TEST(RodShapes, StraightRodClampedOnAnArcBendsIntoTheCircleWithMomentEIOverR)
         EXPECT_NEAR((results.nodes[i].position - center).norm(), radius, 1e-4 * radius) << "node " << i;
     for (int i = 1; i < 100; ++i)
         EXPECT_NEAR(results.nodes[i].curvature, 1.0 / radius, 1e-3 / radius) << "node " << i;
-    const double moment = 2.0 / (radius * 1e-3);  // EI / R [N m]
+    const double moment = 2.0e6 / radius;  // EI / R [N mm]: EI = 2 N m² = 2e6 N mm²
     EXPECT_NEAR(results.start.moment.norm(), moment, 1e-3 * moment);
     EXPECT_NEAR(results.end.moment.norm(), moment, 1e-3 * moment);
     EXPECT_NEAR(std::abs(results.start.moment.dot(Eigen::Vector3d::UnitY())), moment, 1e-3 * moment);
     // No force but for the O(h²) closure error of the chord polygon (measured: 2.9e-3 EI/L² at
     // N = 100, falling 4× per halving of h).
-    EXPECT_LT(results.start.force.norm(), 5e-3 * 2.0);
+    EXPECT_LT(results.start.force.norm(), 5e-3 * 2.0);  // EI / L² = 2 N
 }
 
 namespace
@@ -87,8 +87,8 @@ namespace
         CenterLine line = CenterLine::fromPolyline(cosineSag(span, 1000.0, elements));
         line.startTangent = line.endTangent = Eigen::Vector3d::UnitX();  // level clamps
         CosseratRod rod(line, test::beamProperties(1.0, alpha, 1.0), false);
-        rod.setLengthScale(1.0 / (line.length() * 1e-3));  // exact rest length L = 1 m
-        EXPECT_NEAR(rod.restLength(), 1.0, 1e-12);
+        rod.setLengthScale(1000.0 / line.length());  // exact rest length L = 1 m
+        EXPECT_NEAR(rod.restLength(), 1000.0, 1e-9);
         EquilibriumSolver solver;
         const SolveReport report = solver.solve(rod);
         EXPECT_TRUE(report.converged()) << report.message;
@@ -96,7 +96,7 @@ namespace
         for (const Eigen::Vector3d &p : rod.state().positions)
             sag = std::max(sag, -p.z());
         // Symmetric set-up, symmetric answer.
-        EXPECT_NEAR(rod.state().positions[elements / 2].x(), 0.4, 1e-9);
+        EXPECT_NEAR(rod.state().positions[elements / 2].x(), 400.0, 1e-6);
         return sag / rod.restLength();
     }
 }  // namespace

@@ -74,23 +74,24 @@ namespace flexroute::test
                             elements);
     }
 
-    /** The paper's hose: EI = 0.48 N m², 0.49 kg/m, outer radius \e radiusMm [mm]. */
+    /** The paper's hose: EI = 0.48 N m², 0.49 kg/m, outer radius \e radiusMm [mm]; EA, GA of the solid section. */
     inline RodProperties hose(double radiusMm)
     {
         RodProperties properties;
         properties.bendingStiffness = 0.48;
         properties.massPerLength = 0.49;
-        properties.radius = radiusMm / 1000.0;
+        properties.radius = radiusMm;
         return properties;
     }
 
-    /** EI = \e bending, GJ = EI / 1.3, default (capped) EA and GA, mass from α = q L³ / EI. */
+    /** EI = \e bending, GJ = EI / 1.3, EA and GA of the solid section of radius 5 mm (EA = 4 EI / r²),
+        mass from α = q L³ / EI. */
     inline RodProperties beamProperties(double bending, double alpha, double lengthMetres, double gravity = 9.81)
     {
         RodProperties properties;
         properties.bendingStiffness = bending;
         properties.massPerLength = alpha * bending / (gravity * lengthMetres * lengthMetres * lengthMetres);
-        properties.radius = 0.005;
+        properties.radius = 5.0;
         return properties;
     }
 }  // namespace flexroute::test

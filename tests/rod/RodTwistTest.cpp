@@ -44,10 +44,10 @@ namespace
         EquilibriumSolver solver;
         const SolveReport report = solver.solve(rod);
         EXPECT_TRUE(report.converged()) << report.message;
-        outcome.torqueRatio = rod.results().start.moment.norm() / rod.bendingStiffness();
+        outcome.torqueRatio = 1e-3 * rod.results().start.moment.norm() / rod.bendingStiffness();  // T [N m] L [m] / EI
         for (const Eigen::Vector3d &p : rod.state().positions)
-            outcome.lateral = std::max(outcome.lateral, p.tail<2>().norm());
-        outcome.energyDrop = straightEnergy - rod.energy(rod.state());
+            outcome.lateral = std::max(outcome.lateral, 1e-3 * p.tail<2>().norm());  // [L]
+        outcome.energyDrop = 1e-3 * (straightEnergy - rod.energy(rod.state()));  // N mm -> J
         return outcome;
     }
 }  // namespace

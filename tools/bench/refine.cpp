@@ -38,7 +38,7 @@ namespace
         RodProperties p;
         p.bendingStiffness = 0.48;
         p.massPerLength = 0.49;
-        p.radius = kRadius / 1000.0;
+        p.radius = kRadius;
         CosseratRod rod(CenterLine::fromPolyline(nodes), p, true);
         rod.setContactField(&box());
         return rod;
@@ -68,7 +68,7 @@ namespace
         RodProperties p;
         p.bendingStiffness = 0.48;
         p.massPerLength = 0.49;
-        p.radius = kRadius / 1000.0;
+        p.radius = kRadius;
         CosseratRod rod(line, p, true);
         rod.setContactField(&cornerBox());
         return rod;

@@ -62,7 +62,7 @@ namespace
             RodProperties p;
             p.bendingStiffness = 0.48;  // EPDM coolant hose 34.4 × 4.5 mm
             p.massPerLength = 1.03;     // filled
-            p.radius = 0.0172;
+            p.radius = 17.2;  // mm
             return p;
         }
     };

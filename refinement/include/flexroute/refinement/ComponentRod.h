@@ -6,7 +6,7 @@
 
 namespace flexroute
 {
-    /** \brief The rod properties of a scenario's component: its material (SI) and radius (mm → m).
+    /** \brief The rod properties of a scenario's component: its material (SI, as quoted) and radius (mm).
         \throws InvalidArgument if the component has no material or a value is out of range. */
     RodProperties rodPropertiesOf(const Component &component);
 }  // namespace flexroute

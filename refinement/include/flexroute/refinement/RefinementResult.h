@@ -27,7 +27,7 @@ namespace flexroute
         Eigen::VectorXd x;              ///< design values (λ, twist Q_S, twist Q_G, ...)
         double f{0.0};                  ///< objective at full gravity (+inf if the solve failed)
         bool converged{false};          ///< the inner solve converged
-        RodState state;                 ///< internal units (m)
+        RodState state;                 ///< the rod's configuration (mm)
         RodResults results;             ///< per node: positions, curvature, clearance (mm)
         ObjectiveParts parts;
         double minClearance{0.0};       ///< [mm]

@@ -26,6 +26,17 @@ namespace flexroute
             chord directions unless given. \throws InvalidArgument as validate(). */
         static CenterLine fromPolyline(const std::vector<Eigen::Vector3d> &nodes);
 
+        /** \brief A smooth curve of arc length \e length [mm] from \e startPosition leaving along
+            \e startTangent to \e endPosition arriving along \e endTangent: the cubic Hermite curve whose
+            two tangent magnitudes (equal) make its length \e length, sampled at \e elements equal
+            arc-length cells (arc lengths exact, nodes on the curve to 1e-9 of the length). The default
+            start of a rod held at two poses (rod-only use: clamp frames, then a cold solve).
+            \throws InvalidArgument unless the inputs are finite, the tangents non-zero, elements >= 2
+            and \e length exceeds the distance of the two positions. */
+        static CenterLine between(const Eigen::Vector3d &startPosition, const Eigen::Vector3d &startTangent,
+                                  const Eigen::Vector3d &endPosition, const Eigen::Vector3d &endTangent, double length,
+                                  int elements);
+
         /** \brief Total arc length [mm]. */
         double length() const { return arcLength.empty() ? 0.0 : arcLength.back(); }
 

@@ -30,7 +30,7 @@ namespace flexroute
         int shifts{0};               ///< Newton steps that needed a diagonal shift
         double loadFactor{0.0};      ///< gravity fraction of the returned state
         double residual{0.0};        ///< relative gradient norm of the returned state
-        EnergyParts energy;          ///< energy of the returned state at \e loadFactor [J]
+        EnergyParts energy;          ///< energy of the returned state at \e loadFactor [N mm]
         double assemblySeconds{0.0}; ///< energy + gradient + Hessian assembly (contact queries included)
         double lineSearchSeconds{0.0};  ///< energy-only evaluations of the line search (contact included)
         double factorSeconds{0.0};   ///< LDLT factorisation and solve
