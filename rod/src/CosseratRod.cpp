@@ -718,7 +718,8 @@ namespace flexroute
             addTo(gradient, block, g);
             if (!hessian)
                 return;
-            // Chart Hessian ∂²/∂δ² V(p ⊗ exp(δ)) = ∂G/∂δ − ½[G]× (G the body gradient), G differentiated centrally.
+            // Chart Hessian ∂²/∂δ² V(p ⊗ exp(δ)) = ∂G/∂δ − ½[G]× (G the body gradient, differentiated
+            // centrally); the skew term drops out of the symmetric part that is stored.
             Eigen::Matrix3d dg;
             for (int k = 0; k < 3; ++k)
             {
@@ -727,8 +728,7 @@ namespace flexroute
                 const Eigen::Vector3d minus = momentGradient(p * rotation::exp(-step), reference, moment);
                 dg.col(k) = (plus - minus) / (2.0 * kMomentDifferenceStep);
             }
-            const Eigen::Matrix3d chart = dg - 0.5 * skew(g);
-            addTo(hessian, block, block, 0.5 * (chart + chart.transpose()));
+            addTo(hessian, block, block, 0.5 * (dg + dg.transpose()));
         };
         for (const NodeLoad &load : loads_)
         {
@@ -752,23 +752,17 @@ namespace flexroute
     {
         contactField_ = field;
         queriedPosition_.assign(nodeCount(), Eigen::Vector3d::Constant(std::numeric_limits<double>::quiet_NaN()));
-        queried_.assign(nodeCount(), ContactQuery());
+        queried_.assign(nodeCount(), {});
     }
 
-    double CosseratRod::penetration(int node, const Eigen::Vector3d &position, Eigen::Vector3d &normal,
-                                    double &clearance) const
+    const std::vector<ContactQuery> &CosseratRod::contactsAt(int node, const Eigen::Vector3d &position) const
     {
         if (!(queriedPosition_[node] == position))
         {
-            queried_[node] = contactField_->query(position);
+            contactField_->queryAll(position, radius_, queried_[node]);
             queriedPosition_[node] = position;
         }
-        const ContactQuery &query = queried_[node];
-        normal = query.normal;
-        clearance = query.distance - radius_;
-        if (!std::isfinite(query.distance))
-            return 0.0;
-        return std::max(0.0, radius_ - query.distance);
+        return queried_[node];
     }
 
     double CosseratRod::addContact(const RodState &state, Eigen::VectorXd *gradient, BandedHessian *hessian,
@@ -779,19 +773,19 @@ namespace flexroute
         const auto begin = std::chrono::steady_clock::now();
         double energy = 0.0;
         for (int i = 0; i < nodeCount(); ++i)
-        {
-            Eigen::Vector3d normal;
-            double clearance = 0.0;
-            const double depth = penetration(i, state.positions[i], normal, clearance);
-            if (depth <= 0.0)
-                continue;
-            const double scale = dualLength(i) * contactScale_;
-            const double root = std::sqrt(depth);
-            energy += scale * depth * depth * root;
-            const int block = nodeSlot(i, positionsOnly);
-            addTo(gradient, block, -2.5 * scale * depth * root * normal);
-            addTo(hessian, block, block, 3.75 * scale * root * normal * normal.transpose());
-        }
+            for (const ContactQuery &contact : contactsAt(i, state.positions[i]))
+            {
+                // Every obstacle the node reaches adds its own Hertz penalty.
+                const double depth = std::isfinite(contact.distance) ? radius_ - contact.distance : 0.0;
+                if (depth <= 0.0)
+                    continue;
+                const double scale = dualLength(i) * contactScale_;
+                const double root = std::sqrt(depth);
+                energy += scale * depth * depth * root;
+                const int block = nodeSlot(i, positionsOnly);
+                addTo(gradient, block, -2.5 * scale * depth * root * contact.normal);
+                addTo(hessian, block, block, 3.75 * scale * root * contact.normal * contact.normal.transpose());
+            }
         contactSeconds_ += std::chrono::duration<double>(std::chrono::steady_clock::now() - begin).count();
         return energy;
     }
@@ -1088,10 +1082,15 @@ namespace flexroute
             node.clearance = std::numeric_limits<double>::infinity();
             if (contactField_)
             {
-                Eigen::Vector3d normal;
-                const double depth = penetration(i, state.positions[i], normal, node.clearance);
-                if (depth > 0.0)
-                    node.contactForce = 2.5 * dualLength(i) * contactScale_ * depth * std::sqrt(depth) * normal;
+                const std::vector<ContactQuery> &contacts = contactsAt(i, state.positions[i]);
+                node.clearance = contacts.front().distance - radius_;
+                for (const ContactQuery &contact : contacts)
+                {
+                    const double depth = std::isfinite(contact.distance) ? radius_ - contact.distance : 0.0;
+                    if (depth > 0.0)
+                        node.contactForce +=
+                            2.5 * dualLength(i) * contactScale_ * depth * std::sqrt(depth) * contact.normal;
+                }
                 external[i] += node.contactForce;
                 results.totalContactForce += node.contactForce;
             }

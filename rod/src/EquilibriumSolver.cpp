@@ -338,7 +338,7 @@ namespace flexroute
                 return false;
             }
             const double floor = roundoffResidual(rod, state);
-            if (residual <= tolerance || (residual <= floor && previous <= 100.0 * floor))
+            if (residual <= tolerance || (residual <= floor && residual > 0.5 * previous))
                 return true;
             relaxTolerance = std::max(0.1 * tolerance, kRelaxFraction * residual);
             if (report.iterations >= maxIterations)

@@ -68,15 +68,26 @@ namespace
         Eigen::VectorXd numericGradient(n);
         for (int i = 0; i < n; ++i)
             numericGradient[i] = (energyAt(unit(n, i, steps[i])) - energyAt(unit(n, i, -steps[i]))) / (2.0 * steps[i]);
+        // A pivot block turns about its tangent only: its first two components are inert (no energy).
+        auto inert = [&](int i) { return rod.blockKind(i / 3) == CosseratRod::BlockKind::Pivot && i % 3 < 2; };
         const double gradientScale = gradient.lpNorm<Eigen::Infinity>();
         ASSERT_GT(gradientScale, 0.0);
         for (int i = 0; i < n; ++i)
             EXPECT_NEAR(gradient[i], numericGradient[i], 1e-6 * gradientScale) << "gradient entry " << i;
-        const double hessianScale = analytic.lpNorm<Eigen::Infinity>();
+        double hessianScale = 0.0;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                if (!inert(i) && !inert(j))
+                    hessianScale = std::max(hessianScale, std::abs(analytic(i, j)));
         double worst = 0.0;
         for (int i = 0; i < n; ++i)
             for (int j = 0; j <= i; ++j)
             {
+                if (inert(i) || inert(j))
+                {
+                    EXPECT_EQ(analytic(i, j), i == j ? analytic(i, i) : 0.0);
+                    continue;
+                }
                 const Eigen::VectorXd ei = unit(n, i, steps[i]);
                 const Eigen::VectorXd ej = unit(n, j, steps[j]);
                 const double numeric = (energyAt(ei + ej) - energyAt(ei - ej) - energyAt(ej - ei) + energyAt(-ei - ej)) /
@@ -105,6 +116,31 @@ TEST(RodDerivatives, GradientAndHessianMatchFiniteDifferencesWithClampsTwistGrav
         for (const Eigen::Vector3d &p : state.positions)
             touching += floor.query(p).distance < 10.0 ? 1 : 0;
         ASSERT_GT(touching, 0);
+        checkDerivatives(rod, state);
+    }
+}
+
+TEST(RodDerivatives, GradientAndHessianMatchWithNodeHoldsForcesAndMoments)
+{
+    // A clamp hold and a pivot hold at interior nodes, absolute clamp poses, node forces and moments
+    // (their Hessian is a central difference of the analytic gradient), gravity.
+    CosseratRod rod(curvedLine(9), testProperties(), true);
+    rod.setClampPose(CosseratRod::End::Goal, rod.clampPosition(CosseratRod::End::Goal) + Eigen::Vector3d(5.0, -3.0, 2.0),
+                     rod.portFrame(CosseratRod::End::Goal) *
+                         Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.3, 1.0, 0.2).normalized())));
+    rod.setTwist(CosseratRod::End::Start, 0.3);
+    const int clamp = rod.addNodeClamp(3, rod.state().positions[3] + Eigen::Vector3d(0.0, 2.0, 1.0), Eigen::Vector3d(1.0, 0.3, -0.2));
+    rod.setNodeClampTwist(clamp, -0.5);
+    rod.addNodeClamp(6, rod.state().positions[6], Eigen::Vector3d(0.2, 1.0, 0.4), ClampHold::Pivot);
+    rod.addNodeLoad(NodeLoad{2, Eigen::Vector3d(1.0, -2.0, 0.5), Eigen::Vector3d(300.0, -200.0, 100.0)});
+    rod.addNodeLoad(NodeLoad{9, Eigen::Vector3d(0.0, 0.0, -3.0), Eigen::Vector3d(-150.0, 50.0, 250.0)});
+    rod.addNodeLoad(NodeLoad{0, Eigen::Vector3d::Zero(), Eigen::Vector3d(80.0, 0.0, 0.0)});
+    rod.setGravity(Eigen::Vector3d(0.5, -1.0, -9.81));
+    std::mt19937 random(5);
+    for (int trial = 0; trial < 2; ++trial)
+    {
+        RodState state = randomState(rod, random, 3.0, 0.3);
+        state.pivotAngles[0] += 0.4 * (trial + 1);
         checkDerivatives(rod, state);
     }
 }

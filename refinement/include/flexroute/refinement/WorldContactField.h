@@ -21,6 +21,10 @@ namespace flexroute
         /** \brief World::closest(point) as a ContactQuery (+inf distance without obstacles). */
         ContactQuery query(const Eigen::Vector3d &point) const override;
 
+        /** \brief The closest obstacle, then, when it is nearer than \e reach, every other obstacle
+            nearer than \e reach (Obstacle::closest; bounding boxes skip the far ones). */
+        void queryAll(const Eigen::Vector3d &point, double reach, std::vector<ContactQuery> &contacts) const override;
+
     private:
         std::shared_ptr<const World> world_;
     };

@@ -1,6 +1,8 @@
 #ifndef FLEXROUTE_ROD_CONTACTFIELD_H
 #define FLEXROUTE_ROD_CONTACTFIELD_H
 
+#include <vector>
+
 #include <Eigen/Core>
 
 namespace flexroute
@@ -30,6 +32,17 @@ namespace flexroute
 
         /** \brief Closest obstacle to \e point [mm]. */
         virtual ContactQuery query(const Eigen::Vector3d &point) const = 0;
+
+        /** \brief The closest obstacle first (as query()), then every other obstacle whose surface is
+            nearer than \e reach [mm], each once. The rod adds the Hertz penalty of each: a node that
+            touches two obstacles at once feels both (with the nearest one alone the energy has a kink
+            where the two are equally near, and the equilibrium there is no smooth stationary point).
+            The default answers query() alone: right for a field of one convex obstacle. */
+        virtual void queryAll(const Eigen::Vector3d &point, double reach, std::vector<ContactQuery> &contacts) const
+        {
+            (void)reach;
+            contacts.assign(1, query(point));
+        }
     };
 }  // namespace flexroute
 

@@ -25,8 +25,8 @@ namespace flexroute
           (second-order discrete Eq. 15, neighbours taken in one hemisphere),
         - energy W = Σ (h/2)(Γ−Γ⁰)ᵀK^Γ(Γ−Γ⁰) + Σ (ĥ/2)(Ω−Ω⁰)ᵀK^Ω(Ω−Ω⁰) − Σ m_i gᵀφ_i + Σ ĥ_i K^C d_i^{5/2}
           − Σ (Fᵀφ_i + Mᵀψ_i) with K^Γ = diag(GA, GA, EA), K^Ω = diag(EI, EI, GJ), lumped masses
-          m_i = ρA ĥ_i, the Hertz penetration d_i = max(0, radius − distance(φ_i)) (Eqs. 16–20) and
-          node loads (NodeLoad).
+          m_i = ρA ĥ_i, the Hertz penetration d_i = max(0, radius − distance(φ_i)) (Eqs. 16–20), summed
+          over every obstacle the node reaches (ContactField::queryAll), and node loads (NodeLoad).
 
         Rest state: the rest strains Γ⁰, Ω⁰ come from the discretised centre-line with rotation-
         minimising (Bishop) frames and the same formulas (preformed), or are zero (straight); the rest
@@ -283,7 +283,7 @@ namespace flexroute
                           BandedHessian *hessian) const;
         double addContact(const RodState &state, Eigen::VectorXd *gradient, BandedHessian *hessian,
                           bool positionsOnly) const;
-        double penetration(int node, const Eigen::Vector3d &position, Eigen::Vector3d &normal, double &clearance) const;
+        const std::vector<ContactQuery> &contactsAt(int node, const Eigen::Vector3d &position) const;
         double evaluate(const RodState &state, double loadFactor, Eigen::VectorXd *gradient, BandedHessian *hessian,
                         EnergyParts *parts) const;
         int nodeSlot(int node, bool positionsOnly) const;
@@ -327,7 +327,7 @@ namespace flexroute
         RodState state_;
         mutable double contactSeconds_{0.0};
         mutable std::vector<Eigen::Vector3d> queriedPosition_;  // per node: where the field was last asked
-        mutable std::vector<ContactQuery> queried_;             // and what it answered
+        mutable std::vector<std::vector<ContactQuery>> queried_;  // and what it answered (nearest first)
     };
 }  // namespace flexroute
 
