@@ -1,13 +1,16 @@
-// Equilibrium of a 200-element hose route under gravity (issue 5): cold solves with gravity
-// continuation, warm solves after a small change of a design variable, Newton iterations per
-// solve, and how the time splits between assembly, factorisation, line search and contact queries.
+// Equilibrium of a 200-element hose route under gravity (issue 5): cold solves, warm solves after a
+// small change of a design variable, trust-region iterations per solve, and how the time splits
+// between assembly, factorisation, trial evaluations and contact queries. Then the issue-16 case: a
+// 200-element 3D clamped span (clamps 30° out of plane) of real materials, cold and warm.
 //
 //   bench_rod --benchmark_counters_tabular=true
 
+#include <cmath>
 #include <memory>
 
 #include <benchmark/benchmark.h>
 
+#include "flexroute/materials/MaterialPresets.h"
 #include "flexroute/rod/CenterLine.h"
 #include "flexroute/rod/CosseratRod.h"
 #include "flexroute/rod/EquilibriumSolver.h"
@@ -135,6 +138,63 @@ namespace
         state.counters["max_iterations"] = maxIterations;
     }
     BENCHMARK(BM_HoseWarmSolve)->Args({5, 0})->Args({20, 0})->Args({0, 1000})->Args({0, 5000})->Unit(benchmark::kMillisecond);
+
+    /** The issue's 3D span: 600 mm between clamps 480 mm apart, tangents ±30° out of the vertical
+        plane, straight rest shape, 200 elements, material range(0): 0 EPDM hose (solid r 5 mm),
+        1 aluminium tube 12.7 × 1, 2 steel brake line 4.76 × 0.7. */
+    CosseratRod spanRod(int material)
+    {
+        const char *presets[] = {"epdm-hose", "aluminium-tube", "steel-brake-line"};
+        const CircularSection sections[] = {{5.0, 0.0}, {6.35, 5.35}, {2.38, 1.68}};
+        const RodProperties p = RodProperties::fromMaterial(materialPreset(presets[material]).material, sections[material]);
+        const double c = std::cos(M_PI / 6.0), s = std::sin(M_PI / 6.0);
+        return CosseratRod(CenterLine::between(Eigen::Vector3d::Zero(), Eigen::Vector3d(c, s, 0.0),
+                                               Eigen::Vector3d(480.0, 0.0, 0.0), Eigen::Vector3d(c, -s, 0.0), 600.0, 200),
+                           p, false);
+    }
+
+    void BM_SpanColdSolve(benchmark::State &state)
+    {
+        CosseratRod rod = spanRod(static_cast<int>(state.range(0)));
+        EquilibriumSolver solver;
+        SolveReport sum;
+        int solves = 0;
+        for (auto _ : state)
+        {
+            const SolveReport one = solver.solve(rod);
+            if (!one.converged())
+                state.SkipWithError(one.message.c_str());
+            accumulate(sum, one);
+            ++solves;
+        }
+        report(state, sum, solves);
+        const double h = 600.0 / 200.0 * 1e-3;  // element length [m]
+        state.counters["EAh2_EI"] = rod.axialStiffness() * h * h / rod.bendingStiffness();
+    }
+    BENCHMARK(BM_SpanColdSolve)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
+
+    /** Warm solves of the span after the goal twist moves by ± 20 mrad. */
+    void BM_SpanWarmSolve(benchmark::State &state)
+    {
+        CosseratRod rod = spanRod(static_cast<int>(state.range(0)));
+        EquilibriumSolver solver;
+        if (!solver.solve(rod).converged())
+            state.SkipWithError("cold solve failed");
+        SolveReport sum;
+        int solves = 0;
+        for (auto _ : state)
+        {
+            const double sign = solves % 2 == 0 ? 1.0 : -1.0;
+            rod.setTwist(CosseratRod::End::Goal, rod.twist(CosseratRod::End::Goal) + sign * 0.02);
+            const SolveReport one = solver.solveWarm(rod);
+            if (!one.converged())
+                state.SkipWithError(one.message.c_str());
+            accumulate(sum, one);
+            ++solves;
+        }
+        report(state, sum, solves);
+    }
+    BENCHMARK(BM_SpanWarmSolve)->Arg(0)->Arg(1)->Arg(2)->Unit(benchmark::kMillisecond);
 }  // namespace
 
 BENCHMARK_MAIN();
