@@ -27,21 +27,28 @@ namespace flexroute
 
     void BandedHessian::addBlock(int row, int col, const Eigen::Matrix3d &m)
     {
-        if (row == col)
-        {
-            for (int a = 0; a < 3; ++a)
-                for (int b = 0; b <= a; ++b)
-                    at(3 * row + a, 3 * col + b) += 0.5 * (m(a, b) + m(b, a));
-            return;
-        }
         if (row < col)
         {
             addBlock(col, row, m.transpose());
             return;
         }
-        for (int a = 0; a < 3; ++a)
-            for (int b = 0; b < 3; ++b)
-                at(3 * row + a, 3 * col + b) += m(a, b);
+        assert(row < blocks_ && row - col <= blockBandwidth_);
+        const std::size_t stride = static_cast<std::size_t>(bandwidth_) + 1;
+        for (int b = 0; b < 3; ++b)
+        {
+            // Column 3 col + b holds rows from itself down: row 3 row + a sits at offset 3 (row − col) + a − b.
+            double *column = &band_[(3 * static_cast<std::size_t>(col) + b) * stride] + 3 * (row - col) - b;
+            if (row == col)
+            {
+                for (int a = b; a < 3; ++a)
+                    column[a] += 0.5 * (m(a, b) + m(b, a));
+            }
+            else
+            {
+                for (int a = 0; a < 3; ++a)
+                    column[a] += m(a, b);
+            }
+        }
     }
 
     void BandedHessian::isolate(int index, double diagonalValue)

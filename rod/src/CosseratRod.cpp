@@ -25,6 +25,7 @@ namespace flexroute
         constexpr int kCloseIterations = 3;
         constexpr double kMaxCloseTurn = 0.3;
         constexpr double kCloseRegularisation = 1e-2;
+        constexpr double kCloseTolerance = 1e-10;  // a gap below this (relative) is left to the relaxation
 
         using rotation::skew;
 
@@ -957,7 +958,7 @@ namespace flexroute
         };
         Eigen::Vector3d gap = gapOf();
         // Turn the edges, ω_j = μ × t_j: Σ ω_j × c_j = −A μ with A = Σ |c_j| (I − t_j t_jᵀ); solve A μ = gap.
-        for (int iteration = 0; iteration < kCloseIterations && gap.norm() > 1e-12 * span; ++iteration)
+        for (int iteration = 0; iteration < kCloseIterations && gap.norm() > kCloseTolerance * span; ++iteration)
         {
             Eigen::Matrix3d a = Eigen::Matrix3d::Zero();
             for (int j = first; j < last; ++j)

@@ -339,7 +339,7 @@ namespace flexroute
             }
             const double floor = roundoffResidual(rod, state);
             if (residual <= tolerance || (residual <= floor && residual > 0.5 * previous))
-                return true;
+                return recordConverged(parts, residual);
             relaxTolerance = std::max(0.1 * tolerance, kRelaxFraction * residual);
             if (report.iterations >= maxIterations)
             {
@@ -389,7 +389,7 @@ namespace flexroute
                 if (!accepted && radius < collapsed)
                 {
                     if (residual <= 10.0 * floor)
-                        return true;  // converged to round-off: no step lowers the residual
+                        return recordConverged(parts, residual);  // at round-off: no step lowers the residual
                     report.status = SolveStatus::LineSearchFailed;
                     report.message = "trust region collapsed (residual " + formatNumber(residual) +
                                      "): no step of " + formatNumber(collapsed) +
@@ -403,13 +403,30 @@ namespace flexroute
         }
     }
 
-    void EquilibriumSolver::finish(CosseratRod &rod, const RodState &state, double loadFactor, SolveReport &report) const
+    bool EquilibriumSolver::recordConverged(const EnergyParts &parts, double residual)
+    {
+        finalParts_ = parts;
+        finalResidual_ = residual;
+        return true;
+    }
+
+    void EquilibriumSolver::finish(CosseratRod &rod, const RodState &state, double loadFactor, SolveReport &report,
+                                   bool solvedState) const
     {
         rod.setState(state);
         report.loadFactor = loadFactor;
-        Eigen::VectorXd gradient;
-        rod.assemble(rod.state(), loadFactor, gradient, nullptr, &report.energy);
-        report.residual = residual(rod, gradient);
+        if (solvedState)
+        {
+            // The state the last Newton solve converged on: its energy and residual are known.
+            report.energy = finalParts_;
+            report.residual = finalResidual_;
+        }
+        else
+        {
+            Eigen::VectorXd gradient;
+            rod.assemble(rod.state(), loadFactor, gradient, nullptr, &report.energy);
+            report.residual = residual(rod, gradient);
+        }
         if (report.converged())
             report.message = "converged in " + std::to_string(report.iterations) + " iterations (residual " +
                              formatNumber(report.residual) + ")";
@@ -472,7 +489,7 @@ namespace flexroute
         if (!failed)
             report.status = SolveStatus::Converged;
         const std::string message = report.message;
-        finish(rod, converged, load, report);
+        finish(rod, converged, load, report, !failed);
         if (failed)
             report.message = message;
         report.contactSeconds = rod.contactQuerySeconds() - contactBefore;
@@ -490,7 +507,7 @@ namespace flexroute
         if (rod.holdsAnyPosition() && newton(rod, state, 1.0, options_.tolerance, options_.maxIterations, stop, report))
         {
             report.status = SolveStatus::Converged;
-            finish(rod, state, 1.0, report);
+            finish(rod, state, 1.0, report, true);
         }
         else if (options_.coldFallback && !report.stopped() && rod.holdsAnyPosition())
         {
@@ -509,7 +526,7 @@ namespace flexroute
                 report.message = "the rod is held nowhere (both ends free, no node hold): no equilibrium";
             }
             const std::string message = report.message;
-            finish(rod, rod.state(), 1.0, report);
+            finish(rod, rod.state(), 1.0, report, false);
             report.message = message;
         }
         report.contactSeconds = rod.contactQuerySeconds() - contactBefore;

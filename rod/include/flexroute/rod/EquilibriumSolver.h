@@ -93,7 +93,9 @@ namespace flexroute
                          const StopToken &stop, SolveReport &report, double &energy);
         bool trustRegionStep(const Eigen::VectorXd &gradient, const Eigen::VectorXd &weights, double radius,
                              Eigen::VectorXd &step, SolveReport &report);
-        void finish(CosseratRod &rod, const RodState &state, double loadFactor, SolveReport &report) const;
+        bool recordConverged(const EnergyParts &parts, double residual);
+        void finish(CosseratRod &rod, const RodState &state, double loadFactor, SolveReport &report,
+                    bool solvedState) const;
 
         SolverOptions options_;
         BandedHessian hessian_;
@@ -101,6 +103,8 @@ namespace flexroute
         BandedCholesky factor_;
         BandedCholesky positionFactor_;
         double lastLambda_{0.0};  // λ of the previous step: a start for the next one
+        EnergyParts finalParts_;  // energy and residual of the state the last Newton solve converged on
+        double finalResidual_{0.0};
     };
 }  // namespace flexroute
 
