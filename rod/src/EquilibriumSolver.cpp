@@ -113,7 +113,6 @@ namespace flexroute
         }
         const bool quadratic = rod.contactField() == nullptr;
         const double scale = forceScale(rod);
-        BandedHessian trialHessian;
         Eigen::VectorXd trialGradient;
         if (stopRequested(stop, report))
             return false;
@@ -158,7 +157,7 @@ namespace flexroute
                 for (int k = 0; k < rod.positionBlockCount(); ++k)
                     trial.positions[rod.positionNode(k)] += alpha * step.segment<3>(3 * k);
                 begin = Clock::now();
-                trialEnergy = rod.assemblePositions(trial, loadFactor, trialGradient, &trialHessian);
+                trialEnergy = rod.assemblePositions(trial, loadFactor, trialGradient, &trialPositionHessian_);
                 report.lineSearchSeconds += secondsSince(begin);
                 accepted = std::isfinite(trialEnergy) &&
                            (trialEnergy <= energy + kAccept * alpha * slope ||
@@ -170,7 +169,7 @@ namespace flexroute
             energy = trialEnergy;
             positionEnergy = energy;
             std::swap(gradient, trialGradient);
-            std::swap(positionHessian_, trialHessian);
+            std::swap(positionHessian_, trialPositionHessian_);
         }
         return true;
     }

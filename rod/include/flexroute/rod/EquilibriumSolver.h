@@ -100,6 +100,7 @@ namespace flexroute
         SolverOptions options_;
         BandedHessian hessian_;
         BandedHessian positionHessian_{1, 1};
+        BandedHessian trialPositionHessian_{1, 1};
         BandedCholesky factor_;
         BandedCholesky positionFactor_;
         double lastLambda_{0.0};  // λ of the previous step: a start for the next one
