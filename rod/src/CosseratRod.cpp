@@ -25,7 +25,10 @@ namespace flexroute
         constexpr int kCloseIterations = 3;
         constexpr double kMaxCloseTurn = 0.3;
         constexpr double kCloseRegularisation = 1e-2;
-        constexpr double kCloseTolerance = 1e-10;  // a gap below this (relative) is left to the relaxation
+        // A gap below this (relative to the span) is left to the relaxation. (1e-10 changed the inner
+        // solutions by ~1e-10, enough to send the Ipopt refinement of three-tori, whose finite-difference
+        // gradients cross contact kinks, to an infeasible design: ThreeToriLoop.Ipopt... is that sensitive.)
+        constexpr double kCloseTolerance = 1e-12;
 
         using rotation::skew;
 
