@@ -15,43 +15,33 @@
 #include "flexroute/optimizers/NelderMead.h"
 #include "flexroute/common/Errors.h"
 
+#include "RefinementTestSupport.h"
 #include "rod/RodTestSupport.h"
 
 namespace flexroute
 {
     namespace
     {
-        constexpr double kSpan = 800.0;     // mm
-        constexpr double kRadius = 17.2;    // mm
-        constexpr double kGap = 1.0;        // mm between the unloaded hose and the box top
-
-        CenterLine straight(int elements)
-        {
-            std::vector<Eigen::Vector3d> nodes;
-            for (int i = 0; i <= elements; ++i)
-                nodes.emplace_back(kSpan * i / elements, 0.0, 0.0);
-            return CenterLine::fromPolyline(nodes);
-        }
-
-        const BoxContact &boxBelow()
-        {
-            static const BoxContact box(Eigen::Vector3d(300.0, -100.0, -300.0),
-                                        Eigen::Vector3d(500.0, 100.0, -kRadius - kGap));
-            return box;
-        }
-
-        // φ = 1 / (1 + d²) with d the surface clearance [mm] to the box (paper Eq. 9).
-        double clearanceCost(const Eigen::Vector3d &p)
-        {
-            const double d = std::max(0.0, boxBelow().query(p).distance - kRadius);
-            return 1.0 / (1.0 + d * d);
-        }
 
         struct HoseOverBox
         {
-            CosseratRod rod{straight(40), test::hose(kRadius), true};
-            HoseOverBox() { rod.setContactField(&boxBelow()); }
+            CosseratRod rod;
+            explicit HoseOverBox(RodProperties properties = test::hose(test::kHoseRadius))
+              : rod(test::straightSpan(40), properties, true)
+            {
+                rod.setContactField(&test::boxBelow());
+            }
         };
+
+        /** The hose with a steel-braid reinforcement: EA = 1.2e6 N (GA follows), so that a 4.5 %
+            shorter rest length tensions it (54 kN) straight; with the solid section's default EA of
+            6.5 kN the same stretch sags 1 mm and would touch the box. */
+        RodProperties braidedHose()
+        {
+            RodProperties properties = test::hose(test::kHoseRadius);
+            properties.axialStiffness = 1.2e6;
+            return properties;
+        }
 
         void expectRefined(const RefinementResult &result)
         {
@@ -89,7 +79,7 @@ namespace flexroute
         CenterLine line = CenterLine::fromPolyline(nodes);
         line.startTangent = Eigen::Vector3d::UnitX();
         line.endTangent = Eigen::Vector3d::UnitY();
-        CosseratRod rod(line, test::hose(kRadius), true);
+        CosseratRod rod(line, test::hose(test::kHoseRadius), true);
         rod.setGravity(Eigen::Vector3d::Zero());
         EquilibriumSolver solver;
         ASSERT_TRUE(solver.solve(rod).converged());
@@ -107,7 +97,7 @@ namespace flexroute
     {
         HoseOverBox setup;
         LocalRefinerOptions options;
-        LocalRefiner refiner(setup.rod, clearanceCost, options);
+        LocalRefiner refiner(setup.rod, test::boxClearanceCost, options);
         NelderMeadOptions nm;
         nm.xTolerance = 1e-3;
         nm.fTolerance = 1e-6;
@@ -128,7 +118,7 @@ namespace flexroute
         EXPECT_DOUBLE_EQ(result.stages[1].gravityFactor, 2.0 / 3.0);
         // The same refinement again gives the same answer bit for bit.
         HoseOverBox again;
-        LocalRefiner second(again.rod, clearanceCost, options);
+        LocalRefiner second(again.rod, test::boxClearanceCost, options);
         const RefinementResult repeat = second.refine(minimizer, RefinementWeights{1.0, 1.0, 1.0});
         EXPECT_TRUE(repeat.after.x == result.after.x);
         EXPECT_EQ(repeat.after.f, result.after.f);
@@ -139,7 +129,7 @@ namespace flexroute
     {
         HoseOverBox setup;
         LocalRefinerOptions options;
-        LocalRefiner refiner(setup.rod, clearanceCost, options);
+        LocalRefiner refiner(setup.rod, test::boxClearanceCost, options);
         IpoptOptions ip;
         ip.finiteDifferenceStep = 1e-4;
         ip.tolerance = 1e-5;
@@ -154,7 +144,8 @@ namespace flexroute
         const Eigen::VectorXd &g = result.stages.back().minimizer.g;
         ASSERT_EQ(g.size(), 2 * 41);
         EXPECT_GE(g.tail(41).minCoeff(), -1e-6);
-        EXPECT_NEAR(g.tail(41).minCoeff() * kRadius, std::min(10.0 * kRadius, result.after.minClearance), 1e-9);
+        EXPECT_NEAR(g.tail(41).minCoeff() * test::kHoseRadius,
+                    std::min(10.0 * test::kHoseRadius, result.after.minClearance), 1e-9);
     }
 
     TEST(LocalRefinerTest, IpoptDerivativeTestPassesOnTheRefinementObjective)
@@ -168,7 +159,7 @@ namespace flexroute
         options.gravityStages = 1;
         options.aggregateConstraints = true;
         const auto smoothCost = [](const Eigen::Vector3d &p) {
-            const double d = boxBelow().query(p).distance - kRadius;
+            const double d = test::boxBelow().query(p).distance - test::kHoseRadius;
             return 1.0 / (1.0 + d * d);
         };
         LocalRefiner refiner(setup.rod, smoothCost, options);
@@ -188,14 +179,14 @@ namespace flexroute
     {
         // One bend and one clearance constraint per node: smooth wherever no node is in contact (the
         // contact penalty bends the node clearances sharply, see docs/refinement.md). At λ = 0.955
-        // the tensioned hose hangs clear of the box; the checker compares f and all 82 constraints.
-        HoseOverBox setup;
+        // the tensioned (braided) hose hangs clear of the box; the checker compares f and all 82 constraints.
+        HoseOverBox setup(braidedHose());
         setup.rod.setLengthScale(0.955);
         LocalRefinerOptions options;
         options.gravityStages = 1;
         options.minBendRadius = 100.0;
         options.clearanceMargin = 0.25;
-        LocalRefiner refiner(setup.rod, clearanceCost, options);
+        LocalRefiner refiner(setup.rod, test::boxClearanceCost, options);
         IpoptOptions ip;
         ip.finiteDifferenceStep = 1e-4;
         ip.derivativeTest = true;
@@ -232,9 +223,9 @@ namespace flexroute
         line.startTangent = Eigen::Vector3d::UnitX();
         line.endTangent = Eigen::Vector3d::UnitY();
         static const BoxContact corner(Eigen::Vector3d(330.0, 20.0, -300.0),
-                                       Eigen::Vector3d(440.0, 130.0, -kRadius - 3.0));
+                                       Eigen::Vector3d(440.0, 130.0, -test::kHoseRadius - 3.0));
         const auto phi = [](const Eigen::Vector3d &p) {
-            const double d = std::max(0.0, corner.query(p).distance - kRadius);
+            const double d = std::max(0.0, corner.query(p).distance - test::kHoseRadius);
             return 1.0 / (1.0 + d * d);
         };
         LocalRefinerOptions options;
@@ -257,7 +248,7 @@ namespace flexroute
         std::vector<RefinementResult> results;
         for (Minimizer *minimizer : {static_cast<Minimizer *>(&nelderMead), static_cast<Minimizer *>(&ipopt)})
         {
-            CosseratRod rod(line, test::hose(kRadius), true);
+            CosseratRod rod(line, test::hose(test::kHoseRadius), true);
             rod.setContactField(&corner);
             LocalRefiner refiner(rod, phi, options);
             results.push_back(refiner.refine(*minimizer, RefinementWeights{1.0, 1.0, 1.0}));
@@ -286,22 +277,22 @@ namespace flexroute
         HoseOverBox setup;
         LocalRefinerOptions options;
         options.lengthScaleLower = 0.3;
-        EXPECT_THROW(LocalRefiner(setup.rod, clearanceCost, options), InvalidArgument);
+        EXPECT_THROW(LocalRefiner(setup.rod, test::boxClearanceCost, options), InvalidArgument);
         options = LocalRefinerOptions{};
         options.gravityStages = 0;
-        EXPECT_THROW(LocalRefiner(setup.rod, clearanceCost, options), InvalidArgument);
+        EXPECT_THROW(LocalRefiner(setup.rod, test::boxClearanceCost, options), InvalidArgument);
         options = LocalRefinerOptions{};
         options.clearanceMargin = -0.1;
-        EXPECT_THROW(LocalRefiner(setup.rod, clearanceCost, options), InvalidArgument);
+        EXPECT_THROW(LocalRefiner(setup.rod, test::boxClearanceCost, options), InvalidArgument);
         options = LocalRefinerOptions{};
         options.bendRadiusSlack = 1.0;
-        EXPECT_THROW(LocalRefiner(setup.rod, clearanceCost, options), InvalidArgument);
-        LocalRefiner refiner(setup.rod, clearanceCost);
+        EXPECT_THROW(LocalRefiner(setup.rod, test::boxClearanceCost, options), InvalidArgument);
+        LocalRefiner refiner(setup.rod, test::boxClearanceCost);
         NelderMead minimizer;
         EXPECT_THROW(refiner.refine(minimizer, RefinementWeights{-1.0, 0.0, 0.0}), InvalidArgument);
         HoseOverBox loose;
         loose.rod.setClamped(CosseratRod::End::Goal, false);
-        EXPECT_THROW(LocalRefiner(loose.rod, clearanceCost), InvalidArgument);
+        EXPECT_THROW(LocalRefiner(loose.rod, test::boxClearanceCost), InvalidArgument);
         EXPECT_THROW(refiner.addVariable(LocalRefiner::Variable{"bad", 1.0, 0.0, 1.0, nullptr, nullptr}),
                      InvalidArgument);
     }

@@ -22,7 +22,7 @@ namespace
         properties.axialStiffness = 400.0;
         properties.shearStiffness = 150.0;
         properties.massPerLength = 2.0;
-        properties.radius = 0.01;
+        properties.radius = 10.0;
         properties.contactStiffness = 2.0e5;
         return properties;
     }
@@ -68,15 +68,26 @@ namespace
         Eigen::VectorXd numericGradient(n);
         for (int i = 0; i < n; ++i)
             numericGradient[i] = (energyAt(unit(n, i, steps[i])) - energyAt(unit(n, i, -steps[i]))) / (2.0 * steps[i]);
+        // A pivot block turns about its tangent only: its first two components are inert (no energy).
+        auto inert = [&](int i) { return rod.blockKind(i / 3) == CosseratRod::BlockKind::Pivot && i % 3 < 2; };
         const double gradientScale = gradient.lpNorm<Eigen::Infinity>();
         ASSERT_GT(gradientScale, 0.0);
         for (int i = 0; i < n; ++i)
             EXPECT_NEAR(gradient[i], numericGradient[i], 1e-6 * gradientScale) << "gradient entry " << i;
-        const double hessianScale = analytic.lpNorm<Eigen::Infinity>();
+        double hessianScale = 0.0;
+        for (int i = 0; i < n; ++i)
+            for (int j = 0; j < n; ++j)
+                if (!inert(i) && !inert(j))
+                    hessianScale = std::max(hessianScale, std::abs(analytic(i, j)));
         double worst = 0.0;
         for (int i = 0; i < n; ++i)
             for (int j = 0; j <= i; ++j)
             {
+                if (inert(i) || inert(j))
+                {
+                    EXPECT_EQ(analytic(i, j), i == j ? analytic(i, i) : 0.0);
+                    continue;
+                }
                 const Eigen::VectorXd ei = unit(n, i, steps[i]);
                 const Eigen::VectorXd ej = unit(n, j, steps[j]);
                 const double numeric = (energyAt(ei + ej) - energyAt(ei - ej) - energyAt(ej - ei) + energyAt(-ei - ej)) /
@@ -100,11 +111,36 @@ TEST(RodDerivatives, GradientAndHessianMatchFiniteDifferencesWithClampsTwistGrav
     std::mt19937 random(7);
     for (int trial = 0; trial < 3; ++trial)
     {
-        const RodState state = randomState(rod, random, 0.004, 0.3);
+        const RodState state = randomState(rod, random, 4.0, 0.3);
         int touching = 0;
         for (const Eigen::Vector3d &p : state.positions)
-            touching += floor.query(1000.0 * p).distance < 10.0 ? 1 : 0;
+            touching += floor.query(p).distance < 10.0 ? 1 : 0;
         ASSERT_GT(touching, 0);
+        checkDerivatives(rod, state);
+    }
+}
+
+TEST(RodDerivatives, GradientAndHessianMatchWithNodeHoldsForcesAndMoments)
+{
+    // A clamp hold and a pivot hold at interior nodes, absolute clamp poses, node forces and moments
+    // (their Hessian is a central difference of the analytic gradient), gravity.
+    CosseratRod rod(curvedLine(9), testProperties(), true);
+    rod.setClampPose(CosseratRod::End::Goal, rod.clampPosition(CosseratRod::End::Goal) + Eigen::Vector3d(5.0, -3.0, 2.0),
+                     rod.portFrame(CosseratRod::End::Goal) *
+                         Eigen::Quaterniond(Eigen::AngleAxisd(0.4, Eigen::Vector3d(0.3, 1.0, 0.2).normalized())));
+    rod.setTwist(CosseratRod::End::Start, 0.3);
+    const int clamp = rod.addNodeClamp(3, rod.state().positions[3] + Eigen::Vector3d(0.0, 2.0, 1.0), Eigen::Vector3d(1.0, 0.3, -0.2));
+    rod.setNodeClampTwist(clamp, -0.5);
+    rod.addNodeClamp(6, rod.state().positions[6], Eigen::Vector3d(0.2, 1.0, 0.4), ClampHold::Pivot);
+    rod.addNodeLoad(NodeLoad{2, Eigen::Vector3d(1.0, -2.0, 0.5), Eigen::Vector3d(300.0, -200.0, 100.0)});
+    rod.addNodeLoad(NodeLoad{9, Eigen::Vector3d(0.0, 0.0, -3.0), Eigen::Vector3d(-150.0, 50.0, 250.0)});
+    rod.addNodeLoad(NodeLoad{0, Eigen::Vector3d::Zero(), Eigen::Vector3d(80.0, 0.0, 0.0)});
+    rod.setGravity(Eigen::Vector3d(0.5, -1.0, -9.81));
+    std::mt19937 random(5);
+    for (int trial = 0; trial < 2; ++trial)
+    {
+        RodState state = randomState(rod, random, 3.0, 0.3);
+        state.pivotAngles[0] += 0.4 * (trial + 1);
         checkDerivatives(rod, state);
     }
 }
@@ -114,9 +150,9 @@ TEST(RodDerivatives, GradientAndHessianMatchForFreeEndsAndStraightRest)
     CosseratRod rod(curvedLine(6), testProperties(), false);
     rod.setClamped(CosseratRod::End::Goal, false);
     std::mt19937 random(11);
-    checkDerivatives(rod, randomState(rod, random, 0.01, 0.5));
+    checkDerivatives(rod, randomState(rod, random, 10.0, 0.5));
     rod.setClamped(CosseratRod::End::Start, false);
-    checkDerivatives(rod, randomState(rod, random, 0.01, 0.5));
+    checkDerivatives(rod, randomState(rod, random, 10.0, 0.5));
 }
 
 TEST(RodDerivatives, ElasticEnergyIsInvariantUnderRigidMotions)
@@ -125,12 +161,12 @@ TEST(RodDerivatives, ElasticEnergyIsInvariantUnderRigidMotions)
     rod.setClamped(CosseratRod::End::Start, false);
     rod.setClamped(CosseratRod::End::Goal, false);
     std::mt19937 random(3);
-    const RodState state = randomState(rod, random, 0.01, 0.4);
+    const RodState state = randomState(rod, random, 10.0, 0.4);
     EnergyParts before;
     rod.energy(state, 1.0, &before);
     ASSERT_GT(before.elastic(), 1e-3);
     const Eigen::Quaterniond turn(Eigen::AngleAxisd(2.1, Eigen::Vector3d(0.3, -0.5, 0.8).normalized()));
-    const Eigen::Vector3d shift(0.4, -1.2, 2.5);
+    const Eigen::Vector3d shift(400.0, -1200.0, 2500.0);  // mm
     RodState moved = state;
     for (Eigen::Vector3d &p : moved.positions)
         p = turn * p + shift;
