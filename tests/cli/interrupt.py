@@ -5,11 +5,11 @@ usage: interrupt.py FLEXROUTE WORKDIR CASE
 
 CASE is one of
   sigint-routing      SIGINT during the R3 sweep (three-tori at grid spacing 3, --nominal-only)
-  sigint-refinement   SIGINT during Nelder-Mead refinement (three-tori with 400 rod elements), once
+  sigint-refinement   SIGINT during Nelder-Mead refinement (three-tori with 2000 rod elements), once
                       into a fresh output directory and once into one that already holds a file
   sigterm             SIGTERM during Ipopt refinement (three-tori, 400 elements, ipopt), in the loop
   sigint-loop-route   SIGINT while the loop routes (three-tori at grid spacing 3, default mode)
-  refine-time-limit   --refine-time-limit 0.5 on the 400-element refinement (about 8 s unlimited)
+  refine-time-limit   --refine-time-limit 0.5 on the 2000-element refinement (about 2.5 s unlimited)
   bad-options         invalid --threads / --refine-time-limit values and out-of-range routing overrides
 
 For a signal: the stage is read from the progress lines on stderr, the signal is sent a little
@@ -153,14 +153,15 @@ def case_sigint_loop_route(flexroute, workdir):
 
 
 def case_sigint_refinement(flexroute, workdir):
-    scenario = write_tori(workdir, "tori-400.yaml", 400, "nelder-mead")
-    signal_case(flexroute, scenario, os.path.join(workdir, "fresh"), [], r"\] refine: iteration 0", 1.0,
+    # 2000 elements: the refinement takes about 2.5 s in Release (the signal lands 0.5 s into it).
+    scenario = write_tori(workdir, "tori-2000.yaml", 2000, "nelder-mead")
+    signal_case(flexroute, scenario, os.path.join(workdir, "fresh"), [], r"\] refine: iteration 0", 0.5,
                 signal.SIGINT, "sigint-refinement (fresh directory)")
     existing = os.path.join(workdir, "existing")
     os.makedirs(existing)
     with open(os.path.join(existing, "keep.txt"), "w") as f:
         f.write("written before the run\n")
-    signal_case(flexroute, scenario, existing, [], r"\] refine: iteration 0", 1.0, signal.SIGINT,
+    signal_case(flexroute, scenario, existing, [], r"\] refine: iteration 0", 0.5, signal.SIGINT,
                 "sigint-refinement (existing directory)")
 
 
@@ -201,7 +202,7 @@ def case_sigterm(flexroute, workdir):
 
 
 def case_refine_time_limit(flexroute, workdir):
-    scenario = write_tori(workdir, "tori-400.yaml", 400, "nelder-mead")
+    scenario = write_tori(workdir, "tori-2000.yaml", 2000, "nelder-mead")
     out_dir = os.path.join(workdir, "out")
     start = time.monotonic()
     result = subprocess.run([flexroute, "route", scenario, "-o", out_dir, "--quiet",
@@ -234,7 +235,7 @@ def case_refine_time_limit(flexroute, workdir):
     if verify.returncode != 0:
         fail("verify exited %d:\n%s%s" % (verify.returncode, verify.stdout, verify.stderr))
     print(verify.stdout.strip().splitlines()[-1])
-    # Without the limit the same refinement takes far longer (measured about 8.5 s): the limit cut it.
+    # Without the limit the same refinement takes far longer (measured about 2.5 s): the limit cut it.
     if "(gravity stage" not in refined["message"] and "before the first gravity stage" not in refined["message"]:
         fail("the message does not say where the refinement stopped: %r" % refined["message"])
 
