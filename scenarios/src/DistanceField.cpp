@@ -94,13 +94,15 @@ namespace flexroute
         if (nodes > static_cast<double>(maxNodes))
             throw InvalidArgument("DistanceField: " + formatNumber(nodes) + " nodes exceed the limit of " +
                                   std::to_string(maxNodes) + "; use a larger cell size");
+        poll();
         values_.assign(static_cast<std::size_t>(nodes), kUnset);
+        poll();
         rasterizeSurfaces(surfaces, threads);
         propagate(threads);
         addSolids(solids, threads);
         float maxAbs = 0.0f;
         for (float v : values_)
-            maxAbs = std::max(maxAbs, std::abs(v));
+            maxAbs = std::max(maxAbs, std::abs(v));  // one pass at memory speed: no poll needed
         const double rounding = 4.0 * std::ldexp(1.0, -24) * maxAbs + 1e-12;
         errorBound_ = h_ * std::sqrt(3.0) + rounding;
     }
@@ -109,6 +111,24 @@ namespace flexroute
     {
         if (stop_.stopRequested())
             throw Cancelled("DistanceField: stopped on request");
+    }
+
+    template <typename Body>
+    void DistanceField::forEachNode(int threads, const Body &body) const
+    {
+        // Chunks of 2^20 nodes between polls: a large field is hundreds of millions of nodes, and
+        // a request to stop must not wait for a whole pass over them.
+        constexpr std::size_t chunk = std::size_t{1} << 20;
+        const std::size_t chunks = (values_.size() + chunk - 1) / chunk;
+        detail::parallelBlocks(chunks, threads, [&](std::size_t first, std::size_t last) {
+            for (std::size_t c = first; c < last; ++c)
+            {
+                poll();
+                const std::size_t end = std::min(values_.size(), (c + 1) * chunk);
+                for (std::size_t i = c * chunk; i < end; ++i)
+                    body(i);
+            }
+        });
     }
 
     void DistanceField::rasterizeSurfaces(const std::vector<const TriangleBvh *> &surfaces, int threads)
@@ -161,8 +181,8 @@ namespace flexroute
         const float band = static_cast<float>(0.5 * std::sqrt(3.0) * h_);
         // Squared index distance to S (nodes within the band), separable over the three axes.
         std::vector<float> squared(values_.size());
-        for (std::size_t i = 0; i < values_.size(); ++i)
-            squared[i] = values_[i] <= band ? 0.0f : kUnset;
+        poll();
+        forEachNode(threads, [&](std::size_t i) { squared[i] = values_[i] <= band ? 0.0f : kUnset; });
         const std::size_t nx = n_[0], ny = n_[1], nz = n_[2];
         auto pass = [&](std::size_t lines, int length, auto start, std::size_t stride) {
             detail::parallelBlocks(lines, threads, [&](std::size_t begin, std::size_t end) {
@@ -186,16 +206,14 @@ namespace flexroute
         pass(nx * nz, n_[1], [&](std::size_t line) { return (line / nx) * nx * ny + line % nx; }, nx);
         pass(nx * ny, n_[2], [&](std::size_t line) { return line; }, nx * ny);
         const float cap = static_cast<float>(cap_);
-        detail::parallelBlocks(values_.size(), threads, [&](std::size_t begin, std::size_t end) {
-            for (std::size_t i = begin; i < end; ++i)
-            {
-                float &value = values_[i];
-                if (value > band)
-                    value = std::min(value, static_cast<float>(h_ * std::sqrt(double(squared[i]))));
-                value = std::min(value, cap);
-            }
+        forEachNode(threads, [&](std::size_t i) {
+            float &value = values_[i];
+            if (value > band)
+                value = std::min(value, static_cast<float>(h_ * std::sqrt(double(squared[i]))));
+            value = std::min(value, cap);
         });
     }
+
 
     void DistanceField::addSolids(const std::vector<const Obstacle *> &solids, int threads)
     {

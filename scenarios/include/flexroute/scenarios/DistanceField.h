@@ -78,6 +78,9 @@ namespace flexroute
         void rasterizeSurfaces(const std::vector<const TriangleBvh *> &surfaces, int threads);
         /** \throws Cancelled when stop_ asks to stop. */
         void poll() const;
+        /** Runs body(i) for every node index, on \e threads threads, polling between chunks. */
+        template <typename Body>
+        void forEachNode(int threads, const Body &body) const;
         /** The node index range [from, to] per axis inside the grid of the box [lo, hi] (relative to
             origin_); false when the box misses the grid or is not finite. */
         bool nodeRange(const Eigen::Vector3d &lo, const Eigen::Vector3d &hi, int from[3], int to[3]) const;
