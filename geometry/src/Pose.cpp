@@ -4,6 +4,7 @@
 #include <string>
 
 #include "flexroute/common/Errors.h"
+#include "flexroute/geometry/Tolerance.h"
 
 namespace flexroute
 {
@@ -35,5 +36,11 @@ namespace flexroute
     {
         requireFinite(position, "position");
         return {position, normalizedDirection(direction, "direction")};
+    }
+
+    bool isSamePort(const Pose &a, const Pose &b)
+    {
+        return (a.position - b.position).norm() <= kGeometryTolerance &&
+               (a.direction.normalized() - b.direction.normalized()).norm() <= kGeometryTolerance;
     }
 }  // namespace flexroute

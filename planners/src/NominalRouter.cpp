@@ -6,9 +6,12 @@
 #include <optional>
 #include <sstream>
 
+#include "flexroute/planners/FreeTubeProof.h"
+#include "flexroute/planners/PoseBound.h"
 #include "flexroute/planners/RoadmapSearch.h"
 #include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
+#include "flexroute/common/StopToken.h"
 
 namespace flexroute
 {
@@ -48,8 +51,8 @@ namespace flexroute
               , cancel_(cancel)
               , progress_(progress)
               , started_(Clock::now())
-              , deadline_(started_ +
-                          std::chrono::duration_cast<Clock::duration>(std::chrono::duration<double>(settings.timeLimit)))
+              , stop_(StopToken::after(settings.timeLimit, cancel))
+              , deadline_(stop_.deadline())
             {
             }
 
@@ -57,9 +60,15 @@ namespace flexroute
             {
                 if (std::optional<RouterResult> ended = prepare())
                     return *ended;
+                const Clock::time_point proofStart = Clock::now();
+                if (std::optional<RouterResult> ended = proveNoFreeTube())
+                    return *ended;
+                stats().proofTime = seconds(proofStart, Clock::now());
                 if (usesSweep())
                     if (std::optional<RouterResult> ended = runSweep())
                         return *ended;
+                stats().sweepTime += stats().proofTime;
+                stats().costLowerBound = costLowerBound();
                 const Clock::time_point searchStart = Clock::now();
                 const bool excludedSomething = searchRoadmap();
                 if (outcome_.status == SearchOutcome::Status::Exhausted && excludedSomething && settings_.completenessPass)
@@ -83,10 +92,27 @@ namespace flexroute
                 progress_(p);
             }
 
-            RouterResult finish(RouterStatus status, std::string message)
+            RouterResult finish(RouterStatus status, std::string message,
+                                NoRouteProof proof = NoRouteProof::RoadmapExhausted)
             {
                 result_.status = status;
                 result_.message = std::move(message);
+                switch (status)
+                {
+                    case RouterStatus::NoRoute:
+                        stats().proof = proof;
+                        break;
+                    case RouterStatus::TimeLimit:
+                        stats().proof = NoRouteProof::TimeLimit;
+                        break;
+                    case RouterStatus::MemoryLimit:
+                        stats().proof = NoRouteProof::MemoryLimit;
+                        break;
+                    case RouterStatus::Solved:
+                    case RouterStatus::Cancelled:
+                        stats().proof = NoRouteProof::None;
+                        break;
+                }
                 stats().totalTime = seconds(started_, Clock::now());
                 if (roadmap_)
                 {
@@ -113,6 +139,63 @@ namespace flexroute
                     return finish(RouterStatus::NoRoute, "the goal port cannot be joined to any roadmap node inside the "
                                                          "bounds (no steerable connection)");
                 return std::nullopt;
+            }
+
+            /** 1b. The free-tube flood (FreeTubeProof), when the environment allows it: an answer when it
+                proves that no route exists, or when it was stopped. */
+            std::optional<RouterResult> proveNoFreeTube()
+            {
+                if (!settings_.freeTubeProof || !(environment_.routeDistanceFloor > 0.0) ||
+                    !(environment_.distance || environment_.distanceBelow))
+                    return std::nullopt;
+                report("proof", 0, 0.0);
+                std::function<double(const Eigen::Vector3d &, double)> distanceBelow = environment_.distanceBelow;
+                if (!distanceBelow)
+                {
+                    const auto &distance = environment_.distance;
+                    distanceBelow = [&distance](const Eigen::Vector3d &p, double limit) {
+                        return std::min(distance(p), limit);
+                    };
+                }
+                FreeTubeProofOptions options;
+                options.maxBytes = std::min(options.maxBytes, settings_.memoryLimit / 2);
+                FreeTubeProof proof(roadmap_->grid().bounds(), distanceBelow, environment_.routeDistanceFloor, options);
+                const FreeTubeProofResult flood =
+                    proof.run(request_.start.position, request_.goal.position, stop_);
+                stats().proofCells = flood.cells;
+                if (flood.stopped == StopReason::Cancelled)
+                    return finish(RouterStatus::Cancelled, "cancelled during the free-tube flood");
+                if (flood.stopped == StopReason::TimeLimit)
+                    return finish(RouterStatus::TimeLimit, "time limit of " + formatNumber(settings_.timeLimit) +
+                                                               " s reached during the free-tube flood");
+                if (flood.outcome != FreeTubeProofResult::Outcome::Disconnected)
+                    return std::nullopt;
+                stats().proofTime = seconds(started_, Clock::now()) - stats().prepareTime;
+                stats().sweepTime = stats().proofTime;
+                return finish(RouterStatus::NoRoute,
+                              std::string("no route exists (proven): no collision-free tube of radius ") +
+                                  formatNumber(environment_.routeDistanceFloor) + " mm joins the ports; the free space "
+                                  "round the " + (flood.goalSideClosed ? "goal" : "start") + " port is closed (" +
+                                  std::to_string(flood.cells) + " cells of down to " + formatNumber(proof.finestCell()) +
+                                  " mm flooded)",
+                              NoRouteProof::NoFreeTube);
+            }
+
+            /** The lower bound of the route cost that scales Algorithm 1's budget: π*, or with the
+                direction-aware heuristic max(π*, w_L·PoseBound length between the ports); the pose
+                bound sees the turns the ports' directions force, which π* (a grid metric between
+                points) cannot. */
+            double costLowerBound() const
+            {
+                const double optimum = sweep_ ? sweep_->optimum : 0.0;
+                if (!settings_.directionAwareHeuristic)
+                    return optimum;
+                const PoseBound bound(request_.rules.minBendRadius(), settings_.weights);
+                const double pose = settings_.weights.length * bound.length(request_.start.position,
+                                                                            request_.start.direction,
+                                                                            request_.goal.position,
+                                                                            request_.goal.direction);
+                return std::max(optimum, pose);
             }
 
             /** The sweep runs for the exclusion and for the strategies whose heuristic is its π field. */
@@ -154,6 +237,7 @@ namespace flexroute
                 spec.sweep = sweep_.get();
                 spec.threshold = threshold;
                 spec.lazyEdgeTests = settings_.lazyEdgeTests;
+                spec.directionAware = settings_.directionAwareHeuristic;
                 SearchControl control;
                 control.deadline = deadline_;
                 control.cancel = cancel_;
@@ -179,11 +263,12 @@ namespace flexroute
                 completeness pass would search. */
             bool searchRoadmap()
             {
-                if (settings_.sweep && std::isfinite(sweep_->optimum))
+                // A zero budget never grows with μ (start and goal at one point: π* = 0): no exclusion then.
+                if (settings_.sweep && std::isfinite(sweep_->optimum) && stats().costLowerBound > 0.0)
                     return searchWithExclusion();
                 if (usesSweep() && !std::isfinite(sweep_->optimum) && settings_.completenessPass)
                     return true;  // p_G unreachable on G_p: go straight to the completeness pass
-                if (settings_.sweep)
+                if (settings_.sweep && !std::isfinite(sweep_->optimum))
                     return true;  // completeness pass disabled: nothing to search on an empty V_μ
                 search(settings_.strategy, kInfinity, 0.0);
                 return false;
@@ -193,7 +278,7 @@ namespace flexroute
                 search excluded no node with finite π_SG. */
             bool searchWithExclusion()
             {
-                const double optimum = sweep_->optimum;
+                const double optimum = stats().costLowerBound;
                 bool excludedSomething = false;
                 for (double mu = settings_.exclusionStart;; mu += settings_.exclusionStep)
                 {
@@ -214,7 +299,7 @@ namespace flexroute
                 kRefinementSlack times as dear; the cheaper of the two routes is kept. */
             void refineExclusion(double mu)
             {
-                const double optimum = sweep_->optimum;
+                const double optimum = stats().costLowerBound;
                 // The sweep's costs have no w_N (its grid steps are straight): compare the route's
                 // cost without the w_N of its bends.
                 const double comparable =
@@ -281,6 +366,7 @@ namespace flexroute
             const std::atomic<bool> *cancel_;
             const RouterProgressCallback &progress_;
             const Clock::time_point started_;
+            const StopToken stop_;
             const Clock::time_point deadline_;
             RouterResult result_;
             SearchOutcome outcome_;
@@ -294,6 +380,9 @@ namespace flexroute
         request_.goal = Pose::make(request_.goal.position, request_.goal.direction);
         settings_.validate();
         request_.validate();
+        if (isSamePort(request_.start, request_.goal))
+            throw InvalidArgument("route request: the goal port is the start port (the same position and "
+                                  "direction): a route joins two distinct ports");
         if (!environment_.isSegmentFree)
             throw InvalidArgument("routing environment: isSegmentFree is required");
     }

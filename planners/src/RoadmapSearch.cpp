@@ -23,6 +23,8 @@ namespace flexroute
             case SearchStrategy::AStarSweep:
             case SearchStrategy::BiAStar:
                 return SearchHeuristic::SweepField;
+            case SearchStrategy::AStarPose:
+                return SearchHeuristic::PoseBound;
             case SearchStrategy::Dijkstra:
             case SearchStrategy::BiDijkstra:
                 break;
@@ -32,7 +34,9 @@ namespace flexroute
 
     RoadmapSearch::RoadmapSearch(Roadmap &roadmap, const SearchSpec &spec)
       : roadmap_(roadmap), spec_(spec), startPosition_(roadmap.start().position), goalPosition_(roadmap.goal().position),
-        lazy_(spec.lazyEdgeTests && !isBidirectional(spec.strategy))
+        lazy_(spec.lazyEdgeTests && !isBidirectional(spec.strategy)),
+        reopen_(heuristicOf(spec.strategy) == SearchHeuristic::PoseBound),
+        poseBound_(roadmap.request().rules.minBendRadius(), roadmap.settings().weights)
     {
         if (!spec.sweep && (heuristicOf(spec.strategy) == SearchHeuristic::SweepField || std::isfinite(spec.threshold)))
             throw InvalidArgument(std::string("search strategy ") + toString(spec.strategy) +
@@ -47,6 +51,8 @@ namespace flexroute
         side.via.assign(n, Via::none());
         side.closed.assign(n, 0);
         side.testOnRelax.assign(n, 0);
+        if (heuristic != SearchHeuristic::None)
+            side.h.assign(n, std::numeric_limits<double>::quiet_NaN());
         side.heap.clear();
         side.forward = forward;
         side.heuristic = heuristic;
@@ -65,20 +71,42 @@ namespace flexroute
         side.via.resize(size, Via::none());
         side.closed.resize(size, 0);
         side.testOnRelax.resize(size, 0);
+        if (side.heuristic != SearchHeuristic::None)
+            side.h.resize(size, std::numeric_limits<double>::quiet_NaN());
     }
 
-    double RoadmapSearch::heuristic(const Side &side, std::uint32_t slot) const
+    double RoadmapSearch::heuristic(Side &side, std::uint32_t slot) const
     {
         if (side.heuristic == SearchHeuristic::None || slot < 2)
             return 0.0;
-        const std::int64_t point = roadmap_.pointOf(roadmap_.nodeOfSlot(slot));
+        double &h = side.h[slot];
+        if (std::isnan(h))
+            h = computeHeuristic(side, slot);
+        return h;
+    }
+
+    double RoadmapSearch::computeHeuristic(const Side &side, std::uint32_t slot) const
+    {
+        const std::uint64_t node = roadmap_.nodeOfSlot(slot);
+        const std::int64_t point = roadmap_.pointOf(node);
+        const Eigen::Vector3d p = roadmap_.grid().position(roadmap_.grid().coordinates(point));
+        const Eigen::Vector3d &d = roadmap_.directions().unit(roadmap_.directionOf(node));
+        // Forward: from the node to the goal pose; backward: from the start pose to the node.
+        const auto poseCost = [&]() {
+            return side.forward ? poseBound_.cost(p, d, goalPosition_, roadmap_.goal().direction)
+                                : poseBound_.cost(startPosition_, roadmap_.start().direction, p, d);
+        };
+        if (side.heuristic == SearchHeuristic::PoseBound)
+            return poseCost();
         if (side.heuristic == SearchHeuristic::SweepField)
         {
             const double field = side.forward ? spec_.sweep->fromGoal[point] : spec_.sweep->fromStart[point];
+            const double pose = spec_.directionAware ? poseCost() : 0.0;
             if (std::isfinite(field))
-                return field;
+                return std::max(field, pose);
+            if (spec_.directionAware)
+                return pose;  // >= the Euclidean term
         }
-        const Eigen::Vector3d p = roadmap_.grid().position(roadmap_.grid().coordinates(point));
         return roadmap_.settings().weights.length * (p - (side.forward ? goalPosition_ : startPosition_)).norm();
     }
 
@@ -99,11 +127,16 @@ namespace flexroute
     void RoadmapSearch::relax(Side &side, Side *other, std::uint32_t from, std::uint32_t to, double cost, Via via,
                               SearchOutcome &outcome)
     {
-        if (side.closed[to])
+        if (side.closed[to] && !reopen_)
             return;
         const double candidate = side.g[from] + cost;
         if (!(candidate < side.g[to]))
             return;
+        if (side.closed[to])
+        {
+            side.closed[to] = 0;  // a cheaper cost reached a closed node: reopen it (AStarPose)
+            ++outcome.reopened;
+        }
         if (side.g[to] == kInfinity)
             ++outcome.nodesTouched;
         side.g[to] = candidate;
@@ -156,8 +189,8 @@ namespace flexroute
             const std::uint64_t target = roadmap_.nodeId(qi, edges[k].dirOut);
             std::uint32_t v = roadmap_.findSlot(target);
             const int ki = static_cast<int>(k);
-            if (v != Roadmap::kNoSlot &&
-                (side.closed[v] || side.g[u] + roadmap_.edgeLowerBound(direction, ki) >= side.g[v]))
+            if (v != Roadmap::kNoSlot && ((side.closed[v] && !reopen_) ||
+                                          side.g[u] + roadmap_.edgeLowerBound(direction, ki) >= side.g[v]))
                 continue;
             const bool untested = lazy_ && (v == Roadmap::kNoSlot || !side.testOnRelax[v]);
             const double cost = untested ? roadmap_.untestedEdgeCost(u, ki) : roadmap_.edgeCost(u, ki);
@@ -353,7 +386,7 @@ namespace flexroute
     std::size_t RoadmapSearch::memoryBytes(const Side &side) const
     {
         return side.g.capacity() * (sizeof(double) + sizeof(std::uint32_t) + sizeof(Via) + 2) +
-               side.heap.memoryBytes();
+               side.h.capacity() * sizeof(double) + side.heap.memoryBytes();
     }
 
     SearchOutcome RoadmapSearch::run(const SearchControl &control)
@@ -378,7 +411,8 @@ namespace flexroute
         };
         while (true)
         {
-            if ((++iteration & 15u) == 0)
+            const std::uint64_t tick = iteration++;
+            if ((tick & 15u) == 0)  // from the first iteration on: a search of a few nodes still stops
             {
                 if (control.cancel && control.cancel->load(std::memory_order_relaxed))
                 {
@@ -390,7 +424,7 @@ namespace flexroute
                     outcome.status = SearchOutcome::Status::TimeLimit;
                     break;
                 }
-                if ((iteration & 1023u) == 0)
+                if ((tick & 1023u) == 0)
                 {
                     const std::size_t bytes =
                         roadmap_.memoryBytes() + memoryBytes(forward) + (bidirectional ? memoryBytes(backward) : 0);
@@ -399,7 +433,7 @@ namespace flexroute
                         outcome.status = SearchOutcome::Status::MemoryLimit;
                         break;
                     }
-                    if (control.progress && (iteration & 4095u) == 0)
+                    if (control.progress && (tick & 4095u) == 0)
                     {
                         RouterProgress progress;
                         progress.phase = "search";
@@ -427,6 +461,8 @@ namespace flexroute
                 }
                 ++outcome.extractions;
                 forward.closed[u] = 1;
+                if (reopen_)
+                    forward.testOnRelax[u] = 1;  // a cheaper offer that reopens it must rest on a tested step
                 if (u == Roadmap::kGoalSlot)
                 {
                     outcome.status = SearchOutcome::Status::Found;

@@ -21,5 +21,6 @@ namespace flexroute
         if (!std::isfinite(tubeRadius) || tubeRadius <= 0.0)
             throw InvalidArgument("route request: tube radius = " + formatNumber(tubeRadius) +
                                   " must be finite and > 0");
+
     }
 }  // namespace flexroute

@@ -178,7 +178,7 @@ namespace flexroute
         std::uint64_t pops = 0;
         while (!heap.empty())
         {
-            if ((++pops & 1023u) == 0 && stopRequested(deadline, cancel, status))
+            if ((++pops & 63u) == 0 && stopRequested(deadline, cancel, status))
                 return status;
             const std::int64_t u = heap.pop();
             const Eigen::Vector3i c = grid_.coordinates(u);

@@ -25,6 +25,7 @@ namespace flexroute
         // the grid edges away from the surfaces, and the exact query stops at the sweep's limit.
         environment.freeDistance = tube * (1.0 + World::kTubeTolerance);
         environment.blockedDistance = tube;
+        environment.routeDistanceFloor = port;
         environment.distance = [world](const Eigen::Vector3d &p) { return world->distance(p); };
         if (world->triangleCount() > 0)
         {

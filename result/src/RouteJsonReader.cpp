@@ -264,6 +264,15 @@ namespace flexroute
             stats.collidingExtractions = node.count("colliding_extractions");
             stats.routeNodes = node.count("route_nodes");
             stats.exclusionFactor = node.real("exclusion_factor");
+            if (node.has("proof"))
+            {
+                const std::string proof = node.string("proof");
+                const std::optional<NoRouteProof> parsedProof = parseNoRouteProof(proof);
+                if (!parsedProof || *parsedProof == NoRouteProof::None)
+                    throw InvalidArgument(node.pathOf("proof") + ": unknown proof \"" + proof +
+                                          "\" (expected no_free_tube, roadmap_exhausted, time_limit or memory_limit)");
+                stats.proof = *parsedProof;
+            }
             const Node time = node.object("time");
             stats.time = {time.real("prepare"), time.real("sweep"), time.real("search"), time.real("refine"),
                           time.real("total")};

@@ -143,7 +143,7 @@ namespace flexroute
         json jsonStats(const RouteStats &stats)
         {
             const RouteStats::Times &t = stats.time;
-            return {{"strategy", toString(stats.strategy)},
+            json out = {{"strategy", toString(stats.strategy)},
                     {"sweep", stats.sweep},
                     {"heap_extractions", stats.heapExtractions},
                     {"heap_size", stats.heapSize},
@@ -158,6 +158,9 @@ namespace flexroute
                       {"search", jsonReal(t.search)},
                       {"refine", jsonReal(t.refine)},
                       {"total", jsonReal(t.total)}}}};
+            if (stats.proof != NoRouteProof::None)
+                out["proof"] = toString(stats.proof);
+            return out;
         }
 
         /** /1 holds one component at the top level: anything else would be lost silently. */

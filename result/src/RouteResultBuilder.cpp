@@ -74,6 +74,7 @@ namespace flexroute
             out.collidingExtractions = stats.collidingExtractions;
             out.routeNodes = stats.routeNodes;
             out.exclusionFactor = asWrittenNumber(stats.exclusionFactor);
+            out.proof = stats.proof;
             out.time.prepare = times.prepareWorld + stats.prepareTime;
             out.time.sweep = stats.sweepTime;
             out.time.search = stats.searchTime;

@@ -17,7 +17,8 @@ namespace flexroute
                                                    {SearchStrategy::BiDijkstra, "bidijkstra"},
                                                    {SearchStrategy::AStarEuclid, "astar-euclid"},
                                                    {SearchStrategy::AStarSweep, "astar-sweep"},
-                                                   {SearchStrategy::BiAStar, "bi-astar"}};
+                                                   {SearchStrategy::BiAStar, "bi-astar"},
+                                                   {SearchStrategy::AStarPose, "astar-pose"}};
 
         void requirePositiveSetting(double value, const char *key)
         {
@@ -29,6 +30,13 @@ namespace flexroute
         {
             if (!std::isfinite(value) || value < 0.0)
                 throw RoutingSettingError(key, formatNumber(value), "must be finite and >= 0");
+        }
+
+        void requireWeight(double value, const char *key)
+        {
+            if (!std::isfinite(value) || value < 0.0 || value > RoutingWeights::kMaximum)
+                throw RoutingSettingError(key, formatNumber(value),
+                                          "must be finite, >= 0 and <= " + formatNumber(RoutingWeights::kMaximum));
         }
     }  // namespace
 
@@ -65,9 +73,9 @@ namespace flexroute
 
     void RoutingWeights::validate() const
     {
-        requireNonNegativeSetting(length, "weights.length");
-        requireNonNegativeSetting(clearance, "weights.clearance");
-        requireNonNegativeSetting(segments, "weights.segments");
+        requireWeight(length, "weights.length");
+        requireWeight(clearance, "weights.clearance");
+        requireWeight(segments, "weights.segments");
     }
 
     void RoutingSettings::validate() const
@@ -76,7 +84,8 @@ namespace flexroute
         if (directionResolution < 1 || directionResolution > 16)
             throw RoutingSettingError("direction_resolution", std::to_string(directionResolution), "must be in [1, 16]");
         weights.validate();
-        requirePositiveSetting(timeLimit, "time_limit");
+        if (std::isnan(timeLimit) || timeLimit <= 0.0)
+            throw RoutingSettingError("time_limit", formatNumber(timeLimit), "must be > 0 (+inf: none)");
         requireNonNegativeSetting(exclusionStart, "exclusion_start");
         requirePositiveSetting(exclusionStep, "exclusion_step");
         requireNonNegativeSetting(portReach, "port_reach");

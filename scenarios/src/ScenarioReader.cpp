@@ -646,9 +646,20 @@ namespace flexroute
             const std::string name = readString(context, node, path);
             const std::optional<SearchStrategy> strategy = parseSearchStrategy(name);
             if (!strategy)
-                context.fail(path, "unknown strategy " + inQuotes(name) +
-                                       " (expected dijkstra, bidijkstra, astar-euclid, astar-sweep or bi-astar)", node);
+                context.fail(path, "unknown strategy " + inQuotes(name) + " (expected one of " +
+                                       searchStrategyNames(", ") + ")", node);
             return *strategy;
+        }
+
+        double readWeight(const Context &context, const YAML::Node &node, const std::string &path)
+        {
+            const double weight = readNonNegative(context, node, path);
+            if (weight > RoutingWeights::kMaximum)
+                context.fail(path,
+                             "must be at most " + formatNumber(RoutingWeights::kMaximum) + " (only the ratios of "
+                             "the weights matter), got " + formatNumber(weight),
+                             node);
+            return weight;
         }
 
         RoutingWeights readWeights(const Context &context, const YAML::Node &node, const std::string &path)
@@ -657,11 +668,11 @@ namespace flexroute
             map.allowOnly({"length", "clearance", "segments"});
             RoutingWeights weights;
             if (map.has("length"))
-                weights.length = readNonNegative(context, map.get("length"), map.path("length"));
+                weights.length = readWeight(context, map.get("length"), map.path("length"));
             if (map.has("clearance"))
-                weights.clearance = readNonNegative(context, map.get("clearance"), map.path("clearance"));
+                weights.clearance = readWeight(context, map.get("clearance"), map.path("clearance"));
             if (map.has("segments"))
-                weights.segments = readNonNegative(context, map.get("segments"), map.path("segments"));
+                weights.segments = readWeight(context, map.get("segments"), map.path("segments"));
             return weights;
         }
 
@@ -764,6 +775,11 @@ namespace flexroute
             scenario.start = readPort(context, startNode, "start");
             const YAML::Node goalNode = top.required("goal");
             scenario.goal = readPort(context, goalNode, "goal");
+            if (isSamePort(scenario.start, scenario.goal))
+                context.fail("goal.position",
+                             "the goal port is the start port (the same position, to 1e-9 mm, and the same "
+                             "direction): a route joins two distinct ports",
+                             goalNode["position"]);
             if (top.has("routing"))
                 scenario.routing = readRouting(context, top.get("routing"), "routing");
             if (top.has("refinement"))

@@ -123,7 +123,7 @@ TEST(GridRouter, ParametersAreDeclared)
     EXPECT_EQ(planner.settings().strategy, SearchStrategy::BiDijkstra);
     EXPECT_EQ(planner.params().getParams().at("strategy")->getValue(), "bidijkstra");
     EXPECT_EQ(planner.params().getParams().at("strategy")->getRangeSuggestion(),
-              "dijkstra,bidijkstra,astar-euclid,astar-sweep,bi-astar");
+              "dijkstra,bidijkstra,astar-euclid,astar-sweep,bi-astar,astar-pose");
     EXPECT_TRUE(planner.params().setParam("lazy_edge_tests", "0"));
     EXPECT_FALSE(planner.settings().lazyEdgeTests);
     EXPECT_THROW(planner.setStrategyName("warp"), InvalidArgument);

@@ -1,5 +1,6 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <atomic>
 #include <cmath>
 #include <cstdio>
@@ -213,12 +214,35 @@ namespace
 
     Scene sceneNamed(const std::string &name)
     {
-        return name == "free" ? test::freeScene() : test::wallScene();
+        if (name == "wall")
+            return test::wallScene();
+        Scene scene = test::freeScene();
+        if (name == "away")
+            scene.bounds.max.x() = 240.0;  // room to turn round behind both ports
+        return scene;
+    }
+
+    /** Ports in the free scene pointing away from each other: the start heads -x, the goal is
+        entered heading -x from beyond it, so the route turns round at both ends (in any of four
+        planes: ties). */
+    Ports awayPorts(bool offGrid)
+    {
+        if (offGrid)
+            return {Pose::make({71.3, 42.7, 38.1}, {-1, 0.1, -0.05}), Pose::make({168.2, 37.9, 41.4}, {-1, -0.08, 0.1})};
+        return {Pose::make({70, 40, 40}, {-1, 0, 0}), Pose::make({170, 40, 40}, {-1, 0, 0})};
+    }
+
+    Ports portsOf(const std::string &scene, bool offGrid)
+    {
+        if (scene == "away")
+            return awayPorts(offGrid);
+        return offGrid ? offGridPorts() : onGridPorts();
     }
 
     bool admissible(SearchStrategy s)
     {
-        return s == SearchStrategy::Dijkstra || s == SearchStrategy::BiDijkstra || s == SearchStrategy::AStarEuclid;
+        return s == SearchStrategy::Dijkstra || s == SearchStrategy::BiDijkstra || s == SearchStrategy::AStarEuclid ||
+               s == SearchStrategy::AStarPose;
     }
 
     class StrategyVsBruteForce : public ::testing::TestWithParam<Case>
@@ -230,7 +254,7 @@ TEST_P(StrategyVsBruteForce, CostMatchesExhaustiveDijkstra)
 {
     const Case c = GetParam();
     const Scene scene = sceneNamed(c.scene);
-    const Ports ports = c.offGrid ? offGridPorts() : onGridPorts();
+    const Ports ports = portsOf(c.scene, c.offGrid);
     RoutingSettings settings = smallSettings(c.strategy, c.sweep);
     settings.lazyEdgeTests = c.lazy;
     static std::map<std::string, double> optimumCache;
@@ -268,15 +292,21 @@ namespace
         std::vector<Case> cases;
         for (const char *scene : {"free", "wall"})
             for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::BiDijkstra, SearchStrategy::AStarEuclid,
-                                     SearchStrategy::AStarSweep, SearchStrategy::BiAStar})
+                                     SearchStrategy::AStarSweep, SearchStrategy::BiAStar, SearchStrategy::AStarPose})
                 for (bool sweep : {false, true})
                     cases.push_back({scene, s, sweep, false});
         for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::BiDijkstra, SearchStrategy::AStarEuclid,
-                                 SearchStrategy::AStarSweep, SearchStrategy::BiAStar})
+                                 SearchStrategy::AStarSweep, SearchStrategy::BiAStar, SearchStrategy::AStarPose})
             cases.push_back({"wall", s, true, true});
-        for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::AStarEuclid, SearchStrategy::AStarSweep})
+        for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::AStarEuclid, SearchStrategy::AStarSweep,
+                                 SearchStrategy::AStarPose})
             for (bool sweep : {false, true})
                 cases.push_back({"wall", s, sweep, false, false});
+        // Ports that point away from each other (the goal entered from beyond): the pose bound's
+        // case; off the grid too.
+        for (SearchStrategy s : {SearchStrategy::AStarPose, SearchStrategy::AStarSweep, SearchStrategy::BiAStar})
+            for (bool offGrid : {false, true})
+                cases.push_back({"away", s, false, offGrid});
         return cases;
     }
 
@@ -594,4 +624,86 @@ TEST(NominalRouter, BadInputThrows)
     env.clearanceCost = nullptr;
     settings.weights.clearance = 1.0;
     EXPECT_THROW(NominalRouter(env, requestFor(onGridPorts()), settings).solve(), InvalidArgument);
+}
+
+TEST(NominalRouter, StartAndGoalAtOnePointWithAnotherDirectionEndsInTime)
+{
+    // Issue 20 item 1: one position, reversed or perpendicular directions. π* = 0 there, so the
+    // budget (1 + μ)·π* never grew and the sweep strategies looped on searches too short to poll the
+    // clock. Now the budget rests on the pose bound (a loop is at least r·angle long), a zero budget
+    // means no exclusion, and every search polls from its first iteration.
+    const Scene scene = test::freeScene();
+    for (const Eigen::Vector3d &goalDirection : {Eigen::Vector3d(-1, 0, 0), Eigen::Vector3d(0, 1, 0)})
+        for (SearchStrategy s : {SearchStrategy::AStarSweep, SearchStrategy::BiAStar, SearchStrategy::Dijkstra})
+        {
+            const Ports ports{Pose::make({80, 40, 40}, {1, 0, 0}), Pose::make({80, 40, 40}, goalDirection)};
+            RoutingSettings settings = smallSettings(s, true);
+            settings.timeLimit = 20.0;
+            const RouterResult result = NominalRouter(scene.environment(), requestFor(ports), settings).solve();
+            expectValidRoute(result, scene, ports, settings);
+            // The tangent turns by the angle between the directions at least, at curvature <= 1/r_min.
+            const double angle = std::acos(std::clamp(goalDirection.dot(Eigen::Vector3d::UnitX()), -1.0, 1.0));
+            EXPECT_GT(result.route.length(), 20.0 * angle) << toString(s);
+            // Without any weight on length the pose bound cannot help: the exclusion is off then.
+            settings.weights = RoutingWeights{0.0, 0.0, 1.0};
+            EXPECT_EQ(NominalRouter(scene.environment(), requestFor(ports), settings).solve().status, RouterStatus::Solved)
+                << toString(s);
+            // And a time limit is honoured at once, as is cancellation.
+            settings.timeLimit = 1e-9;
+            EXPECT_EQ(NominalRouter(scene.environment(), requestFor(ports), settings).solve().status,
+                      RouterStatus::TimeLimit);
+            std::atomic<bool> cancel{true};
+            settings.timeLimit = 20.0;
+            EXPECT_EQ(NominalRouter(scene.environment(), requestFor(ports), settings).solve(&cancel).status,
+                      RouterStatus::Cancelled);
+        }
+}
+
+TEST(NominalRouter, HugeTimeLimitsMeanNoLimit)
+{
+    // Issue 20 item 11: 1e10 s overflowed the deadline arithmetic and timed out at once.
+    const Scene scene = test::wallScene();
+    for (double limit : {9.3e9, 1e10, 1e300, kInfinity})
+    {
+        RoutingSettings settings = smallSettings(SearchStrategy::AStarSweep, true);
+        settings.timeLimit = limit;
+        const RouterResult result = NominalRouter(scene.environment(), requestFor(onGridPorts()), settings).solve();
+        EXPECT_EQ(result.status, RouterStatus::Solved) << limit << ": " << result.message;
+    }
+}
+
+TEST(NominalRouter, TheSamePortTwiceIsRejected)
+{
+    // Issue 20 item 2: a route joins two distinct ports.
+    const Scene scene = test::freeScene();
+    const Pose port = Pose::make({80, 40, 40}, {1, 0, 0});
+    const RoutingSettings settings = smallSettings(SearchStrategy::AStarSweep, true);
+    EXPECT_THROW(NominalRouter(scene.environment(), requestFor({port, port}), settings), InvalidArgument);
+    const Pose nearly = Pose::make({80, 40, 40 + 1e-10}, {1, 0, 0});
+    EXPECT_THROW(NominalRouter(scene.environment(), requestFor({port, nearly}), settings), InvalidArgument);
+}
+
+TEST(NominalRouter, AdmissibleAStarMatchesDijkstraOnThreeTori)
+{
+    // The pose bound is admissible: astar-pose returns the roadmap optimum, as Dijkstra does
+    // (Table 1's 455.012 mm), with and without the sweep's exclusion.
+    const Scenario scenario = readScenario(std::string(FLEXROUTE_SOURCE_DIR) + "/scenarios/three-tori.yaml");
+    const std::shared_ptr<const World> world = World::build(scenario);
+    const auto route = [&](SearchStrategy strategy, bool sweep) {
+        RoutingSettings settings = scenario.routing;
+        settings.strategy = strategy;
+        settings.sweep = sweep;
+        return NominalRouter(makeWorldEnvironment(world, scenario.component), RouteRequest::fromScenario(scenario),
+                             settings)
+            .solve();
+    };
+    const RouterResult dijkstra = route(SearchStrategy::Dijkstra, true);
+    const RouterResult pose = route(SearchStrategy::AStarPose, true);
+    const RouterResult poseWhole = route(SearchStrategy::AStarPose, false);
+    ASSERT_TRUE(dijkstra.solved() && pose.solved() && poseWhole.solved());
+    EXPECT_NEAR(pose.cost, dijkstra.cost, 1e-9 * dijkstra.cost);
+    EXPECT_NEAR(poseWhole.cost, dijkstra.cost, 1e-9 * dijkstra.cost);
+    EXPECT_NEAR(pose.route.length(), 455.012, 1e-3);
+    EXPECT_LT(pose.stats.heapExtractions, dijkstra.stats.heapExtractions);
+    ::testing::Test::RecordProperty("astar_pose_extractions", static_cast<int>(pose.stats.heapExtractions));
 }

@@ -127,5 +127,14 @@ TEST(ThreeTori, LibrarySealedBoxHasNoRoute)
                          scenario.routing);
     const RouterResult result = router.solve();
     EXPECT_EQ(result.status, RouterStatus::NoRoute) << result.message;
-    EXPECT_FALSE(std::isfinite(result.stats.sweepOptimum));
+    EXPECT_EQ(result.stats.proof, NoRouteProof::NoFreeTube);  // the free-tube flood, before any sweep
+    // Without the proof: the sweep finds p_G unreachable and the completeness pass decides.
+    RoutingSettings settings = scenario.routing;
+    settings.freeTubeProof = false;
+    NominalRouter searching(makeWorldEnvironment(world, scenario.component), RouteRequest::fromScenario(scenario),
+                            settings);
+    const RouterResult searched = searching.solve();
+    EXPECT_EQ(searched.status, RouterStatus::NoRoute) << searched.message;
+    EXPECT_EQ(searched.stats.proof, NoRouteProof::RoadmapExhausted);
+    EXPECT_FALSE(std::isfinite(searched.stats.sweepOptimum));
 }

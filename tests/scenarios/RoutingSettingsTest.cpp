@@ -112,10 +112,10 @@ TEST(RoutingSettings, ErrorSaysKeyValueAndRequirement)
 TEST(SearchStrategy, NamesRoundTrip)
 {
     for (SearchStrategy s : {SearchStrategy::Dijkstra, SearchStrategy::BiDijkstra, SearchStrategy::AStarEuclid,
-                             SearchStrategy::AStarSweep, SearchStrategy::BiAStar})
+                             SearchStrategy::AStarSweep, SearchStrategy::BiAStar, SearchStrategy::AStarPose})
         EXPECT_EQ(parseSearchStrategy(toString(s)), s) << toString(s);
     EXPECT_EQ(parseSearchStrategy("astar"), std::nullopt);
-    EXPECT_EQ(searchStrategyNames(","), "dijkstra,bidijkstra,astar-euclid,astar-sweep,bi-astar");
+    EXPECT_EQ(searchStrategyNames(","), "dijkstra,bidijkstra,astar-euclid,astar-sweep,bi-astar,astar-pose");
 }
 
 TEST(RoutingSettings, ScenarioCheckNamesTheFileAndTheKeyPath)
@@ -145,4 +145,41 @@ routing: {direction_resolution: 17}
     Scenario fine = scenario;
     fine.routing.directionResolution = 16;
     EXPECT_NO_THROW(validateRoutingSettings(fine));
+}
+
+TEST(RoutingSettings, WeightsAreBoundedSoThatNoCostOverflows)
+{
+    // Issue 20 item 12: w = 1e308 overflowed every cost to +inf ("goal unreachable"). At most
+    // RoutingWeights::kMaximum = 1e12; only the ratios matter.
+    RoutingSettings settings;
+    settings.weights.length = RoutingWeights::kMaximum;
+    EXPECT_NO_THROW(settings.validate());
+    for (const char *key : {"weights.length", "weights.clearance", "weights.segments"})
+    {
+        RoutingSettings bad;
+        RoutingWeights &w = bad.weights;
+        (std::string(key) == "weights.length" ? w.length : std::string(key) == "weights.clearance" ? w.clearance
+                                                                                                  : w.segments) = 1e308;
+        try
+        {
+            bad.validate();
+            ADD_FAILURE() << key << " = 1e308 accepted";
+        }
+        catch (const RoutingSettingError &error)
+        {
+            EXPECT_EQ(error.key(), key);
+            EXPECT_NE(error.problem().find("<= 1e+12"), std::string::npos) << error.problem();
+        }
+    }
+}
+
+TEST(RoutingSettings, AnInfiniteTimeLimitIsNone)
+{
+    RoutingSettings settings;
+    settings.timeLimit = std::numeric_limits<double>::infinity();
+    EXPECT_NO_THROW(settings.validate());
+    settings.timeLimit = std::numeric_limits<double>::quiet_NaN();
+    EXPECT_THROW(settings.validate(), RoutingSettingError);
+    settings.timeLimit = 0.0;
+    EXPECT_THROW(settings.validate(), RoutingSettingError);
 }

@@ -522,7 +522,8 @@ TEST(ScenarioReader, EveryStrategyNameIsRead)
                                                              {"bidijkstra", SearchStrategy::BiDijkstra},
                                                              {"astar-euclid", SearchStrategy::AStarEuclid},
                                                              {"astar-sweep", SearchStrategy::AStarSweep},
-                                                             {"bi-astar", SearchStrategy::BiAStar}};
+                                                             {"bi-astar", SearchStrategy::BiAStar},
+                                                             {"astar-pose", SearchStrategy::AStarPose}};
     for (const auto &[name, strategy] : names)
         EXPECT_EQ(parse(kBase + "routing: {strategy: " + name + "}\n").routing.strategy, strategy) << name;
 }

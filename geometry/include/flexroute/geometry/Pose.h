@@ -18,6 +18,13 @@ namespace flexroute
         static Pose make(const Eigen::Vector3d &position, const Eigen::Vector3d &direction);
     };
 
+    /** \brief True when \e a and \e b are the same port: positions within kGeometryTolerance (1e-9 mm)
+        and unit directions within kGeometryTolerance, the tolerance under which Steering joins two
+        poses by the identity (no curve at all). A route must join two distinct ports: between
+        the same port it would have zero length (docs/scenario.md). Ports at one position with
+        different directions are distinct (the route is a loop). */
+    bool isSamePort(const Pose &a, const Pose &b);
+
     /** \brief Returns \e v / |v|.
         \throws InvalidArgument naming \e what if v is not finite or |v| <= 1e-12. */
     Eigen::Vector3d normalizedDirection(const Eigen::Vector3d &v, const char *what = "direction");

@@ -37,8 +37,8 @@ namespace flexroute
     {
     public:
         /** \brief A router for \e request in \e environment, searching as \e settings say.
-            \throws InvalidArgument on invalid settings (RoutingSettingError) or request, or a missing
-            environment function. */
+            \throws InvalidArgument on invalid settings (RoutingSettingError) or request (the goal the
+            start port included: isSamePort), or a missing environment function. */
         NominalRouter(RoutingEnvironment environment, RouteRequest request, RoutingSettings settings);
 
         /** \brief Routes. \e cancel (may be null) is polled in every loop; raising it ends the solve

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "flexroute/planners/IndexedHeap.h"
+#include "flexroute/planners/PoseBound.h"
 #include "flexroute/planners/Roadmap.h"
 #include "flexroute/planners/RouterResult.h"
 #include "flexroute/planners/Sweep.h"
@@ -20,11 +21,14 @@ namespace flexroute
     {
         None,        ///< Dijkstra: h = 0
         Euclidean,   ///< h = w_L·|p − p_target|, admissible
-        SweepField   ///< h = π_G (forward) or π_S (backward) of the R³ sweep, Euclidean where it is +inf
+        /** \brief h = π_G (forward) or π_S (backward) of the R³ sweep, Euclidean where it is +inf; with
+            SearchSpec::directionAware the maximum of that and the pose bound. */
+        SweepField,
+        PoseBound    ///< h = PoseBound::cost to the target pose (>= Euclidean), admissible
     };
 
-    /** \brief The heuristic a strategy of §3.5 uses: Euclidean for AStarEuclid, the sweep's field for
-        AStarSweep and BiAStar, none for the Dijkstras. */
+    /** \brief The heuristic a strategy uses: Euclidean for AStarEuclid, the sweep's field for
+        AStarSweep and BiAStar, the pose bound for AStarPose, none for the Dijkstras. */
     SearchHeuristic heuristicOf(SearchStrategy strategy);
 
     /** \brief Whether the strategy searches from both ports (BiDijkstra, BiAStar). */
@@ -42,6 +46,8 @@ namespace flexroute
         double threshold{std::numeric_limits<double>::infinity()};
         /** \brief Test edges lazily (unidirectional strategies only; see RoadmapSearch). */
         bool lazyEdgeTests{true};
+        /** \brief SweepField takes the maximum with the pose bound (RoutingSettings::directionAwareHeuristic). */
+        bool directionAware{true};
     };
 
     /** \brief Limits of one search. */
@@ -75,6 +81,7 @@ namespace flexroute
         std::uint64_t nodesTouched{0};
         std::uint64_t excludedFinite{0}; ///< neighbours skipped with finite π_SG above the threshold
         std::uint64_t excludedInfinite{0};  ///< neighbours skipped with π_SG = inf
+        std::uint64_t reopened{0};       ///< closed nodes reopened (AStarPose only)
     };
 
     /** \brief One search of the routing roadmap between the virtual start node (joined to the start
@@ -90,6 +97,16 @@ namespace flexroute
           may be slightly more expensive than the optimum; never cheaper.
         - bidirectional A* with π_G forward and π_S backward; stops when either top key >= the best
           meeting cost (exact for admissible heuristics, near-optimal with these).
+        - A* with the pose bound (AStarPose): h = PoseBound::cost to the goal pose, the length of the
+          shortest curvature-bounded curve's lower bound and the least number of bends, which is
+          admissible but not consistent; closed nodes are reopened when a cheaper cost reaches them
+          (a reopened node's incoming steps are then always tested), so the first extraction of the
+          goal is the roadmap optimum. Exact.
+
+        With SearchSpec::directionAware, the π heuristics take the maximum of the field and the pose
+        bound (to the goal pose forward, from the start pose backward): still not admissible (the
+        field is not), far better informed where the ports point away from the grid path. Heuristic
+        values are computed once per node and side.
 
         Unidirectional searches test edges and start connections against the world lazily: a
         neighbour is relaxed with the edge's cost (bounds and clearance included) and only the step a
@@ -147,7 +164,8 @@ namespace flexroute
             std::vector<std::uint32_t> parent;
             std::vector<Via> via;
             std::vector<std::uint8_t> closed;
-            std::vector<std::uint8_t> testOnRelax;  // lazy searches: a step into it collided once
+            std::vector<std::uint8_t> testOnRelax;  // lazy searches: a step into it collided once (or it was closed, reopening searches)
+            std::vector<double> h;                   // the heuristic per slot, NaN until computed
             IndexedHeap heap;
             bool forward{true};
             SearchHeuristic heuristic{SearchHeuristic::None};
@@ -155,7 +173,8 @@ namespace flexroute
 
         void prepare(Side &side, bool forward, SearchHeuristic heuristic, std::uint32_t source);
         void grow(Side &side);
-        double heuristic(const Side &side, std::uint32_t slot) const;
+        double heuristic(Side &side, std::uint32_t slot) const;
+        double computeHeuristic(const Side &side, std::uint32_t slot) const;
         bool excluded(std::int64_t point, SearchOutcome &outcome) const;
         void relax(Side &side, Side *other, std::uint32_t from, std::uint32_t to, double cost, Via via,
                    SearchOutcome &outcome);
@@ -172,6 +191,8 @@ namespace flexroute
         Eigen::Vector3d startPosition_;
         Eigen::Vector3d goalPosition_;
         bool lazy_;
+        bool reopen_;
+        PoseBound poseBound_;
         double best_{std::numeric_limits<double>::infinity()};
         std::uint32_t meeting_{0};
     };

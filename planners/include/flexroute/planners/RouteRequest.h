@@ -21,7 +21,8 @@ namespace flexroute
             \throws InvalidArgument as ManufacturingRules. */
         static RouteRequest fromScenario(const Scenario &scenario);
 
-        /** \brief \throws InvalidArgument when tubeRadius is not finite and > 0. */
+        /** \brief \throws InvalidArgument when tubeRadius is not finite and > 0. (NominalRouter also
+            rejects a goal that is the start port, isSamePort: a route joins two distinct ports.) */
         void validate() const;
     };
 }  // namespace flexroute

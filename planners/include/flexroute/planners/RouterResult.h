@@ -4,6 +4,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <functional>
+#include <optional>
 #include <string>
 
 #include "flexroute/geometry/Route.h"
@@ -23,6 +24,21 @@ namespace flexroute
     /** \brief "solved", "no_route", "time_limit", "memory_limit", "cancelled". */
     const char *toString(RouterStatus status);
 
+    /** \brief What an answer without a route rests on (route.json's `stats.proof`). */
+    enum class NoRouteProof
+    {
+        None,              ///< a route was found (or the solve was cancelled)
+        NoFreeTube,        ///< proven: no collision-free tube of the component's radius joins the ports (FreeTubeProof)
+        RoadmapExhausted,  ///< the roadmap at this resolution holds no route (its reachable part was exhausted)
+        TimeLimit,         ///< the time limit ran out first
+        MemoryLimit        ///< the memory cap was reached first
+    };
+
+    /** \brief "none", "no_free_tube", "roadmap_exhausted", "time_limit", "memory_limit". */
+    const char *toString(NoRouteProof proof);
+    /** \brief The proof of a spelling of toString (NoRouteProof), "none" included; nullopt otherwise. */
+    std::optional<NoRouteProof> parseNoRouteProof(const std::string &text);
+
     /** \brief The statistics of the paper's Table 1 and the time of each phase. */
     struct RouterStats
     {
@@ -40,8 +56,14 @@ namespace flexroute
         int searches{0};                   ///< searches run (μ iterations + completeness pass)
         double exclusionFactor{0.0};       ///< μ of the successful search (0 when no exclusion)
         double sweepOptimum{0.0};          ///< π* of the sweep (+inf when p_G is unreachable on G_p)
+        /** \brief The exclusion's lower bound of the route cost: max(π*, w_L·PoseBound length between
+            the ports) with the direction-aware heuristic, else π*. */
+        double costLowerBound{0.0};
+        NoRouteProof proof{NoRouteProof::None};  ///< what a NoRoute / TimeLimit / MemoryLimit answer rests on
+        std::uint64_t proofCells{0};       ///< cells the free-tube flood visited (0 when it did not run)
+        double proofTime{0.0};             ///< [s] the free-tube flood (part of sweepTime)
         double prepareTime{0.0};           ///< [s] grids, stencil, port connections
-        double sweepTime{0.0};             ///< [s] the R³ sweep
+        double sweepTime{0.0};             ///< [s] the free-tube flood and the R³ sweep
         double searchTime{0.0};            ///< [s] all roadmap searches
         double totalTime{0.0};             ///< [s]
     };

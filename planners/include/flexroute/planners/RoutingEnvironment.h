@@ -54,6 +54,12 @@ namespace flexroute
         double freeDistance{std::numeric_limits<double>::infinity()};
         /** \brief See distance: a centre-line point with d < blockedDistance collides. */
         double blockedDistance{-std::numeric_limits<double>::infinity()};
+        /** \brief Optional: every centre-line point of every segment that isSegmentFree or
+            isPortSegmentFree reports free has d >= routeDistanceFloor, d as \e distance computes it
+            (exact). With it (> 0) and \e distance the router can prove that no route exists at any
+            resolution (FreeTubeProof); 0 = no proof. For a World it is the component's radius (the
+            port legs are exempt from the extra clearance, nothing is exempt from the radius). */
+        double routeDistanceFloor{0.0};
     };
 }  // namespace flexroute
 

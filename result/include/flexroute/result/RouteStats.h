@@ -3,6 +3,7 @@
 
 #include <cstdint>
 
+#include "flexroute/planners/RouterResult.h"
 #include "flexroute/scenarios/Scenario.h"
 
 namespace flexroute
@@ -30,6 +31,9 @@ namespace flexroute
         std::uint64_t collidingExtractions{0}; ///< extra key
         std::uint64_t routeNodes{0};           ///< extra key
         double exclusionFactor{0.0};           ///< μ of the successful search (extra key)
+        /** \brief `stats.proof` (docs/route.md, "Additions"): what a no_route answer rests on; written
+            only when it is not None, optional when read. */
+        NoRouteProof proof{NoRouteProof::None};
         Times time;
     };
 }  // namespace flexroute

@@ -9,17 +9,20 @@
 
 namespace flexroute
 {
-    /** \brief The five roadmap search strategies of §3.5 (`routing.strategy`). */
+    /** \brief The roadmap search strategies (`routing.strategy`): the five of the paper's §3.5 and
+        the project's admissible direction-aware A* (docs/router.md, "Strategies"). */
     enum class SearchStrategy
     {
         Dijkstra,
         BiDijkstra,
         AStarEuclid,
         AStarSweep,
-        BiAStar
+        BiAStar,
+        AStarPose  ///< A* with the pose bound (PoseBound): admissible, returns the roadmap optimum
     };
 
-    /** \brief Parses a strategy name (dijkstra | bidijkstra | astar-euclid | astar-sweep | bi-astar). */
+    /** \brief Parses a strategy name (dijkstra | bidijkstra | astar-euclid | astar-sweep | bi-astar |
+        astar-pose). */
     std::optional<SearchStrategy> parseSearchStrategy(const std::string &name);
     /** \brief The file-format name of a strategy. */
     const char *toString(SearchStrategy strategy);
@@ -29,12 +32,18 @@ namespace flexroute
     /** \brief `routing.weights` — w_L, w_φ, w_N of Eq. 12. */
     struct RoutingWeights
     {
+        /** \brief The largest weight accepted. Only the ratios of the weights matter; the bound keeps
+            every cost of Eq. 12 finite (a route inside the 1e9 mm coordinate limit, with a radius
+            below it, costs far less than 1e308 at these weights), so that no cost overflows to +inf
+            and turns a reachable goal into an unreachable one. */
+        static constexpr double kMaximum = 1e12;
+
         double length{1.0};     ///< w_L per mm of length
         double clearance{0.0};  ///< w_φ per mm³ of clearance cost A·∫φ ds
         double segments{0.0};   ///< w_N per bend
 
         /** \brief \throws RoutingSettingError (key weights.length, weights.clearance or
-            weights.segments) unless each weight is finite and >= 0. */
+            weights.segments) unless each weight is finite, >= 0 and <= kMaximum. */
         void validate() const;
     };
 
@@ -74,7 +83,9 @@ namespace flexroute
             heuristic needs them). */
         bool sweep{true};
         RoutingWeights weights;      ///< [weights] w_L, w_φ, w_N of Eq. 12, each finite and >= 0
-        double timeLimit{60.0};      ///< [time_limit] for the whole solve [s], > 0
+        /** \brief [time_limit] for the whole solve [s], > 0; +inf (or anything from 1e9 s on, about 30
+            years) means none. The file format takes finite values only. */
+        double timeLimit{60.0};
 
         double exclusionStart{0.1};  ///< first μ of Algorithm 1, >= 0
         double exclusionStep{0.1};   ///< μ increment of Algorithm 1, > 0
@@ -99,6 +110,16 @@ namespace flexroute
             budget was binding: search once more on V_μ' with (1 + μ')·π* = 1.1·(the route's cost) and
             keep the cheaper route. Off = the paper's Algorithm 1 exactly (first route found). */
         bool exclusionRefinement{true};
+        /** \brief The π heuristics of astar-sweep and bi-astar take the maximum of the sweep's field
+            and the pose bound (the direction-aware term, PoseBound), and Algorithm 1's exclusion
+            budget is (1 + μ)·max(π*, w_L·the pose bound's length between the ports). Off = the
+            paper's π_G alone and π*. */
+        bool directionAwareHeuristic{true};
+        /** \brief Before any search, flood the cells that could hold a free centre-line point
+            (FreeTubeProof) when the environment allows it (RoutingEnvironment::routeDistanceFloor);
+            when the flood does not join the ports, answer NoRoute proven (RouterProof::NoFreeTube)
+            without searching. */
+        bool freeTubeProof{true};
         /** \brief Unidirectional searches test an edge against the world only when a node is
             extracted through it (see RoadmapSearch): the same closing costs, a fraction of the tube
             tests. Off = every edge is tested when it is relaxed, as in the paper. */

@@ -1,0 +1,8 @@
+# Issue 20 item 12: w_phi = 1e308 overflowed every cost to +inf.
+format: flexroute-scenario/1
+name: bad
+bounds: {min: [-50, -50, -50], max: [250, 50, 50]}
+component: {radius: 2, min_bend_radius: 10, min_straight_length: 4}
+start: {position: [0, 0, 0], direction: [1, 0, 0]}
+goal: {position: [200, 0, 0], direction: [1, 0, 0]}
+routing: {weights: {length: 1, clearance: 1.0e308}}
