@@ -367,6 +367,29 @@ TEST(RouteJsonReader, EveryKindOfBreakageNamesItsKeyPath)
     }
 }
 
+TEST(RouteJson, ProofIsAnOptionalKeyOfTheStats)
+{
+    RouteResult proven = noRouteResult();
+    proven.components.front().stats.proof = NoRouteProof::NoFreeTube;
+    const nlohmann::json j = written(proven);
+    EXPECT_EQ(j["stats"]["proof"], "no_free_tube");
+    EXPECT_EQ(readRouteJson(j.dump()).components.front().stats.proof, NoRouteProof::NoFreeTube);
+    EXPECT_EQ(writeRouteJson(readRouteJson(j.dump())), writeRouteJson(proven));
+    // Absent (an older file, or a solved route): read as none, and not written back.
+    EXPECT_FALSE(written(noRouteResult())["stats"].contains("proof"));
+    EXPECT_EQ(readRouteJson(writeRouteJson(noRouteResult())).components.front().stats.proof, NoRouteProof::None);
+    for (const char *bad : {"maybe", "none", ""})
+    {
+        nlohmann::json broken = j;
+        broken["stats"]["proof"] = bad;
+        EXPECT_NE(readError(broken).find(std::string("stats.proof: unknown proof \"") + bad + "\""), std::string::npos)
+            << readError(broken);
+    }
+    nlohmann::json notText = j;
+    notText["stats"]["proof"] = 3;
+    EXPECT_NE(readError(notText).find("stats.proof"), std::string::npos) << readError(notText);
+}
+
 TEST(RouteJsonReader, UnknownKeysAreIgnoredAndNullPartsAreAbsent)
 {
     nlohmann::json j = written(test::routeResult(test::threeBendRoute(), scenario(), world()));

@@ -162,6 +162,30 @@ TEST(RouteResultBuilder, NoRouteCarriesTheRouterStatusInTheMessage)
     EXPECT_EQ(writeRouteJson(result).find("\"nominal\""), std::string::npos);
 }
 
+TEST(RouteResultBuilder, NoRouteCarriesTheRoutersProofIntoStatsAndTheFile)
+{
+    BuilderFixture f;
+    for (NoRouteProof proof : {NoRouteProof::NoFreeTube, NoRouteProof::RoadmapExhausted, NoRouteProof::TimeLimit,
+                               NoRouteProof::MemoryLimit})
+    {
+        RouterResult router;
+        router.status = proof == NoRouteProof::TimeLimit     ? RouterStatus::TimeLimit
+                        : proof == NoRouteProof::MemoryLimit ? RouterStatus::MemoryLimit
+                                                             : RouterStatus::NoRoute;
+        router.stats.proof = proof;
+        router.message = "no route";
+        const RouteResult result = buildRouteResult(f.scenario, *f.world, router, nullptr, {});
+        EXPECT_EQ(result.components.front().stats.proof, proof);
+        EXPECT_NE(writeRouteJson(result).find(std::string("\"proof\": \"") + toString(proof) + "\""), std::string::npos)
+            << toString(proof);
+        EXPECT_EQ(readRouteJson(writeRouteJson(result)).components.front().stats.proof, proof);
+    }
+    // A solved route rests on no proof: the key is absent.
+    const RouteResult solved = buildRouteResult(f.scenario, *f.world, f.solved(), nullptr, {});
+    EXPECT_EQ(solved.components.front().stats.proof, NoRouteProof::None);
+    EXPECT_EQ(writeRouteJson(solved).find("\"proof\""), std::string::npos);
+}
+
 TEST(RouteResultBuilder, RefinedPartAndMessageComeFromTheLoop)
 {
     BuilderFixture f;
