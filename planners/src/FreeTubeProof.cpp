@@ -193,8 +193,8 @@ namespace flexroute
         roots_.clear();
         queries_ = 0;
         queueBytes_ = 0;
-        if (!coverable_)
-            return result;
+        if (!coverable_ || static_cast<std::size_t>(rootCounts_.prod()) * sizeof(std::int32_t) > options_.maxBytes)
+            return result;  // the root table alone would not fit the budget
         const auto seed = [&](const Eigen::Vector3d &p) {
             Cell cell{levels_, {}};
             for (int axis = 0; axis < 3; ++axis)

@@ -158,7 +158,11 @@ namespace flexroute
                     };
                 }
                 FreeTubeProofOptions options;
-                options.maxBytes = std::min(options.maxBytes, settings_.memoryLimit / 2);
+                // Beside the roadmap's tables, and a third of what is left: the flood checks what
+                // it holds, and a vector's growth holds old and new block at once.
+                const std::size_t held = roadmap_->memoryBytes();
+                options.maxBytes = std::min(options.maxBytes,
+                                            (settings_.memoryLimit > held ? settings_.memoryLimit - held : 0) / 3);
                 FreeTubeProof proof(roadmap_->grid().bounds(), distanceBelow, environment_.routeDistanceFloor, options);
                 const FreeTubeProofResult flood =
                     proof.run(request_.start.position, request_.goal.position, stop_);
@@ -207,7 +211,7 @@ namespace flexroute
             /** 2. The R³ sweep; an answer when it is over the memory cap, cancelled or out of time. */
             std::optional<RouterResult> runSweep()
             {
-                const std::size_t estimate = Sweep::memoryEstimate(roadmap_->grid());
+                const std::size_t estimate = Sweep::memoryEstimate(roadmap_->grid()) + roadmap_->memoryBytes();
                 if (estimate > settings_.memoryLimit)
                     return finish(RouterStatus::MemoryLimit,
                                   "the R3 sweep over " + std::to_string(roadmap_->grid().pointCount()) +
@@ -242,6 +246,8 @@ namespace flexroute
                 control.deadline = deadline_;
                 control.cancel = cancel_;
                 control.memoryLimit = settings_.memoryLimit;
+                if (sweep_)  // the π fields stay alive through every search
+                    control.fixedBytes = (sweep_->fromStart.capacity() + sweep_->fromGoal.capacity()) * sizeof(double);
                 control.progress = progress_;
                 control.started = started_;
                 control.exclusionFactor = mu;

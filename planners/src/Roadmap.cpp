@@ -360,8 +360,21 @@ namespace flexroute
 
     std::size_t Roadmap::memoryBytes() const
     {
-        return table_.memoryBytes() + slotNode_.capacity() * sizeof(std::uint64_t) +
-               cacheBlock_.capacity() * sizeof(std::uint32_t) + validity_.capacity() + clearance_.capacity() * sizeof(double) +
-               quadrature_.memoryBytes();
+        MemoryGauge gauge;
+        addTo(gauge, 0);
+        return gauge.held();
+    }
+
+    void Roadmap::addTo(MemoryGauge &gauge, std::size_t incomingSlots) const
+    {
+        gauge.addGrowing(table_.memoryBytes(), table_.peakBytes(incomingSlots));
+        gauge.add(slotNode_, incomingSlots);
+        gauge.add(cacheBlock_, incomingSlots);
+        const std::size_t incomingEntries = incomingSlots * static_cast<std::size_t>(stencil_.edgesPerDirection());
+        gauge.add(validity_, incomingEntries);
+        gauge.add(clearance_, cost_.hasClearanceTerm() ? incomingEntries : 0);
+        gauge.addFixed(quadrature_.memoryBytes() + stencil_.memoryBytes());
+        for (const std::vector<double> &bounds : lowerBound_)
+            gauge.addFixed(bounds.capacity() * sizeof(double));
     }
 }  // namespace flexroute

@@ -383,10 +383,32 @@ namespace flexroute
         return steps;
     }
 
-    std::size_t RoadmapSearch::memoryBytes(const Side &side) const
+    void RoadmapSearch::addTo(MemoryGauge &gauge, const Side &side, std::size_t incomingSlots) const
     {
-        return side.g.capacity() * (sizeof(double) + sizeof(std::uint32_t) + sizeof(Via) + 2) +
-               side.h.capacity() * sizeof(double) + side.heap.memoryBytes();
+        const std::size_t slotsAfter = roadmap_.slotCount() + incomingSlots;
+        const std::size_t incoming = slotsAfter > side.g.size() ? slotsAfter - side.g.size() : 0;
+        gauge.add(side.g, incoming);
+        gauge.add(side.parent, incoming);
+        gauge.add(side.via, incoming);
+        gauge.add(side.closed, incoming);
+        gauge.add(side.testOnRelax, incoming);
+        gauge.add(side.h, side.heuristic != SearchHeuristic::None ? incoming : 0);
+        side.heap.addTo(gauge, slotsAfter, incomingSlots);
+    }
+
+    bool RoadmapSearch::overMemoryCap(const SearchControl &control, const Side &forward, const Side *backward) const
+    {
+        // Nodes one pop can create: a stencil edge's end each, and the port connections' nodes.
+        const std::size_t perPop = static_cast<std::size_t>(roadmap_.stencil().edgesPerDirection()) +
+                                   roadmap_.startConnections().size() + roadmap_.goalConnections().size() + 1;
+        const std::size_t incomingSlots = kMemoryCheckInterval * perPop;
+        MemoryGauge gauge;
+        gauge.addFixed(control.fixedBytes);
+        roadmap_.addTo(gauge, incomingSlots);
+        addTo(gauge, forward, incomingSlots);
+        if (backward)
+            addTo(gauge, *backward, incomingSlots);
+        return gauge.peak() > control.memoryLimit;
     }
 
     SearchOutcome RoadmapSearch::run(const SearchControl &control)
@@ -412,7 +434,7 @@ namespace flexroute
         while (true)
         {
             const std::uint64_t tick = iteration++;
-            if ((tick & 15u) == 0)  // from the first iteration on: a search of a few nodes still stops
+            if (tick % kMemoryCheckInterval == 0)  // from the first iteration on: a search of a few nodes still stops
             {
                 if (control.cancel && control.cancel->load(std::memory_order_relaxed))
                 {
@@ -424,25 +446,20 @@ namespace flexroute
                     outcome.status = SearchOutcome::Status::TimeLimit;
                     break;
                 }
-                if ((tick & 1023u) == 0)
+                if (overMemoryCap(control, forward, bidirectional ? &backward : nullptr))
                 {
-                    const std::size_t bytes =
-                        roadmap_.memoryBytes() + memoryBytes(forward) + (bidirectional ? memoryBytes(backward) : 0);
-                    if (bytes > control.memoryLimit)
-                    {
-                        outcome.status = SearchOutcome::Status::MemoryLimit;
-                        break;
-                    }
-                    if (control.progress && (tick & 4095u) == 0)
-                    {
-                        RouterProgress progress;
-                        progress.phase = "search";
-                        progress.heapExtractions = outcome.extractions;
-                        progress.exclusionFactor = control.exclusionFactor;
-                        progress.elapsed =
-                            std::chrono::duration<double>(std::chrono::steady_clock::now() - control.started).count();
-                        control.progress(progress);
-                    }
+                    outcome.status = SearchOutcome::Status::MemoryLimit;
+                    break;
+                }
+                if (control.progress && (tick & 4095u) == 0)
+                {
+                    RouterProgress progress;
+                    progress.phase = "search";
+                    progress.heapExtractions = outcome.extractions;
+                    progress.exclusionFactor = control.exclusionFactor;
+                    progress.elapsed =
+                        std::chrono::duration<double>(std::chrono::steady_clock::now() - control.started).count();
+                    control.progress(progress);
                 }
             }
             if (!bidirectional)

@@ -117,4 +117,14 @@ namespace flexroute
         edge.length = edge.segment.length();
         return edge;
     }
+
+    std::size_t Stencil::memoryBytes() const
+    {
+        std::size_t bytes = (edges_.capacity() + incoming_.capacity()) * sizeof(std::vector<StencilEdge>);
+        for (const std::vector<StencilEdge> &edges : edges_)
+            bytes += edges.capacity() * sizeof(StencilEdge);
+        for (const std::vector<EdgeRef> &incoming : incoming_)
+            bytes += incoming.capacity() * sizeof(EdgeRef);
+        return bytes;
+    }
 }  // namespace flexroute

@@ -5,6 +5,8 @@
 #include <limits>
 #include <vector>
 
+#include "flexroute/planners/MemoryGauge.h"
+
 namespace flexroute
 {
     /** \brief A binary min-heap of items 0..n-1 keyed by (key, item) with decrease-key: each item's
@@ -81,6 +83,15 @@ namespace flexroute
         std::size_t memoryBytes() const
         {
             return heap_.capacity() * sizeof(Entry) + position_.capacity() * sizeof(std::uint32_t);
+        }
+
+        /** \brief Adds the heap to \e gauge: at most \e incoming more entries and items below
+            \e itemsAfter before the next check. */
+        void addTo(MemoryGauge &gauge, std::size_t itemsAfter, std::size_t incoming) const
+        {
+            gauge.add(heap_, incoming);
+            const std::size_t positions = itemsAfter > position_.size() ? itemsAfter + position_.size() / 2 : 0;
+            gauge.add(position_.capacity(), std::max(position_.size(), positions), sizeof(std::uint32_t));
         }
 
     private:

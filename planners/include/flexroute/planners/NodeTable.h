@@ -61,6 +61,17 @@ namespace flexroute
         std::size_t size() const { return count_; }
         /** \brief Bytes held by the table. */
         std::size_t memoryBytes() const { return table_.capacity() * sizeof(Entry); }
+        /** \brief The most the table holds while \e incoming more keys go in: a rehash keeps the old
+            table alive while it fills the new one, twice as large. */
+        std::size_t peakBytes(std::size_t incoming) const
+        {
+            std::size_t size = table_.size();
+            if ((count_ + incoming) * 2 <= size)
+                return table_.capacity() * sizeof(Entry);
+            while ((count_ + incoming) * 2 > size)
+                size *= 2;
+            return (size + size / 2) * sizeof(Entry);
+        }
 
     private:
         struct Entry

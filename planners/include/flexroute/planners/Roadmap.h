@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "flexroute/planners/DirectionGrid.h"
+#include "flexroute/planners/MemoryGauge.h"
 #include "flexroute/planners/NodeTable.h"
 #include "flexroute/planners/RouteRequest.h"
 #include "flexroute/planners/RoutingCost.h"
@@ -165,8 +166,11 @@ namespace flexroute
 
         /** \brief Edge placements tested against the world (the tube test) so far. */
         std::uint64_t edgesChecked() const { return edgesChecked_; }
-        /** \brief Bytes held by nodes and caches. */
+        /** \brief Bytes held by nodes, caches and the stencil's tables. */
         std::size_t memoryBytes() const;
+        /** \brief Adds the nodes and caches to \e gauge when at most \e incomingSlots nodes (and as
+            many edge-cache blocks) are created before the next check. */
+        void addTo(MemoryGauge &gauge, std::size_t incomingSlots) const;
 
     private:
         static int connectionIndex(const std::vector<std::pair<std::uint64_t, int>> &index, std::uint64_t node);

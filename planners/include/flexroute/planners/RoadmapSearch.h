@@ -55,7 +55,11 @@ namespace flexroute
     {
         std::chrono::steady_clock::time_point deadline{std::chrono::steady_clock::time_point::max()};
         const std::atomic<bool> *cancel{nullptr};
+        /** \brief Cap of what the search, the roadmap and fixedBytes may hold at their peak, a
+            vector's reallocation (old and new block alive) included: the search stops with
+            MemoryLimit before an allocation that could pass it. */
         std::size_t memoryLimit{std::numeric_limits<std::size_t>::max()};
+        std::size_t fixedBytes{0};  ///< memory held beside the search for its whole run (the sweep's fields)
         RouterProgressCallback progress;
         std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
         double exclusionFactor{0.0};  ///< reported in progress only
@@ -184,7 +188,10 @@ namespace flexroute
         void repair(Side &side, std::uint32_t u);
         std::vector<RouteStep> forwardSteps(const Side &side, std::uint32_t to) const;
         std::vector<RouteStep> backwardSteps(const Side &side, std::uint32_t from) const;
-        std::size_t memoryBytes(const Side &side) const;
+        /** Pops between two checks of the limits (time, cancellation, memory). */
+        static constexpr std::uint64_t kMemoryCheckInterval = 16;
+        void addTo(MemoryGauge &gauge, const Side &side, std::size_t incomingSlots) const;
+        bool overMemoryCap(const SearchControl &control, const Side &forward, const Side *backward) const;
 
         Roadmap &roadmap_;
         SearchSpec spec_;

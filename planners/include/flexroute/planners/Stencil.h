@@ -79,6 +79,9 @@ namespace flexroute
         /** \brief Largest distance from the origin to any point of any stencil edge [mm]. */
         double reach() const { return reach_; }
 
+        /** \brief Bytes held by the edges and their reverse index. */
+        std::size_t memoryBytes() const;
+
     private:
         StencilEdge makeBend(const DirectionGrid &directions, int dirIn, int dirOut, double radius,
                              double minLeg) const;
