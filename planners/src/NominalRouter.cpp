@@ -60,14 +60,14 @@ namespace flexroute
             {
                 if (std::optional<RouterResult> ended = prepare())
                     return *ended;
-                const Clock::time_point proofStart = Clock::now();
-                if (std::optional<RouterResult> ended = proveNoFreeTube())
-                    return *ended;
-                stats().proofTime = seconds(proofStart, Clock::now());
                 if (usesSweep())
                     if (std::optional<RouterResult> ended = runSweep())
                         return *ended;
-                stats().sweepTime += stats().proofTime;
+                // A sweep that joined p_S and p_G found free tubes between them, so the flood could
+                // not close: it runs only when the sweep did not (or none ran).
+                if (!sweep_ || !(sweep_->optimum < kInfinity))
+                    if (std::optional<RouterResult> ended = proveNoFreeTube())
+                        return *ended;
                 stats().costLowerBound = costLowerBound();
                 const Clock::time_point searchStart = Clock::now();
                 const bool excludedSomething = searchRoadmap();
@@ -149,6 +149,11 @@ namespace flexroute
                     !(environment_.distance || environment_.distanceBelow))
                     return std::nullopt;
                 report("proof", 0, 0.0);
+                const Clock::time_point proofStart = Clock::now();
+                const auto timeIt = [&]() {
+                    stats().proofTime = seconds(proofStart, Clock::now());
+                    stats().sweepTime += stats().proofTime;
+                };
                 std::function<double(const Eigen::Vector3d &, double)> distanceBelow = environment_.distanceBelow;
                 if (!distanceBelow)
                 {
@@ -167,6 +172,7 @@ namespace flexroute
                 const FreeTubeProofResult flood =
                     proof.run(request_.start.position, request_.goal.position, stop_);
                 stats().proofCells = flood.cells;
+                timeIt();
                 if (flood.stopped == StopReason::Cancelled)
                     return finish(RouterStatus::Cancelled, "cancelled during the free-tube flood");
                 if (flood.stopped == StopReason::TimeLimit)
@@ -174,8 +180,6 @@ namespace flexroute
                                                                " s reached during the free-tube flood");
                 if (flood.outcome != FreeTubeProofResult::Outcome::Disconnected)
                     return std::nullopt;
-                stats().proofTime = seconds(started_, Clock::now()) - stats().prepareTime;
-                stats().sweepTime = stats().proofTime;
                 return finish(RouterStatus::NoRoute,
                               std::string("no route exists (proven): no collision-free tube of radius ") +
                                   formatNumber(environment_.routeDistanceFloor) + " mm joins the ports; the free space "

@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include "flexroute/common/Constants.h"
 #include "flexroute/planners/FreeTubeProof.h"
 #include "flexroute/planners/NominalRouter.h"
 #include "flexroute/planners/WorldEnvironment.h"
@@ -227,5 +228,16 @@ TEST(FreeTubeProof, RouterAnswersProvenNoRouteAndKeepsSearchingOtherwise)
                                     .solve();
     ASSERT_TRUE(routed.solved()) << routed.message;
     EXPECT_EQ(routed.stats.proof, NoRouteProof::None);
-    EXPECT_GT(routed.stats.proofCells, 0u);
+    // The sweep joined the ports, so the flood (which could not close) did not run.
+    EXPECT_LT(routed.stats.sweepOptimum, kInfinity);
+    EXPECT_EQ(routed.stats.proofCells, 0u);
+    // Without the sweep the flood runs first, joins the ports, and the search routes the same.
+    RoutingSettings noSweep = open.routing;
+    noSweep.strategy = SearchStrategy::Dijkstra;
+    noSweep.sweep = false;
+    const RouterResult searchedOpen =
+        NominalRouter(makeWorldEnvironment(openWorld, open.component), RouteRequest::fromScenario(open), noSweep).solve();
+    ASSERT_TRUE(searchedOpen.solved()) << searchedOpen.message;
+    EXPECT_GT(searchedOpen.stats.proofCells, 0u);
+    EXPECT_NEAR(searchedOpen.cost, routed.cost, 1e-9 * routed.cost);
 }
