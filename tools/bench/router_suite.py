@@ -8,7 +8,7 @@ markdown table: status, length, bends, N_E, N_E per route node and the routing t
 sweep + search, from route.json) of each, and the `stats.proof` of a no_route answer.
 
     tools/bench/router_suite.py --before /work/baseline/flexroute-before \
-        --after build/tools/flexroute/flexroute [--repeat 3] [--only REGEX] [--work DIR]
+        --after build/tools/flexroute [--repeat 3] [--only REGEX] [--work DIR]
 
 Each run is `flexroute route FILE -o DIR --nominal-only --quiet --threads 2 --time-limit LIMIT`
 (plus the weight overrides of the engine-bay priorities). With --repeat N every case runs N times
