@@ -249,7 +249,8 @@ def case_bad_options(flexroute, workdir):
              # A routing override out of the router's range is named by its option, not the file's key.
              (["--grid-spacing", "0"], "command line: --grid-spacing: must be finite and > 0"),
              (["--direction-resolution", "17"], "command line: --direction-resolution: must be in [1, 16]"),
-             (["--weight-segments", "-1"], "command line: --weight-segments: must be finite and >= 0")]
+             (["--weight-segments", "-1"], "command line: --weight-segments: must be finite, >= 0 and <= 1e+12"),
+             (["--weight-length", "1e308"], "command line: --weight-length: must be finite, >= 0 and <= 1e+12")]
     for options, named in cases:
         out_dir = os.path.join(workdir, "out")
         result = subprocess.run([flexroute, "route", THREE_TORI, "-o", out_dir, "--quiet"] + options,
