@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "flexroute/planners/IndexedHeap.h"
+#include "flexroute/planners/PoseBound.h"
 #include "flexroute/planners/Roadmap.h"
 #include "flexroute/planners/RouterResult.h"
 #include "flexroute/planners/Sweep.h"
@@ -20,11 +21,14 @@ namespace flexroute
     {
         None,        ///< Dijkstra: h = 0
         Euclidean,   ///< h = w_L·|p − p_target|, admissible
-        SweepField   ///< h = π_G (forward) or π_S (backward) of the R³ sweep, Euclidean where it is +inf
+        /** \brief h = π_G (forward) or π_S (backward) of the R³ sweep, Euclidean where it is +inf; with
+            SearchSpec::directionAware the maximum of that and the pose bound. */
+        SweepField,
+        PoseBound    ///< h = PoseBound::cost to the target pose (>= Euclidean), admissible
     };
 
-    /** \brief The heuristic a strategy of §3.5 uses: Euclidean for AStarEuclid, the sweep's field for
-        AStarSweep and BiAStar, none for the Dijkstras. */
+    /** \brief The heuristic a strategy uses: Euclidean for AStarEuclid, the sweep's field for
+        AStarSweep and BiAStar, the pose bound for AStarPose, none for the Dijkstras. */
     SearchHeuristic heuristicOf(SearchStrategy strategy);
 
     /** \brief Whether the strategy searches from both ports (BiDijkstra, BiAStar). */
@@ -42,6 +46,8 @@ namespace flexroute
         double threshold{std::numeric_limits<double>::infinity()};
         /** \brief Test edges lazily (unidirectional strategies only; see RoadmapSearch). */
         bool lazyEdgeTests{true};
+        /** \brief SweepField takes the maximum with the pose bound (RoutingSettings::directionAwareHeuristic). */
+        bool directionAware{true};
     };
 
     /** \brief Limits of one search. */
@@ -49,7 +55,11 @@ namespace flexroute
     {
         std::chrono::steady_clock::time_point deadline{std::chrono::steady_clock::time_point::max()};
         const std::atomic<bool> *cancel{nullptr};
+        /** \brief Cap of what the search, the roadmap and fixedBytes may hold at their peak, a
+            vector's reallocation (old and new block alive) included: the search stops with
+            MemoryLimit before an allocation that could pass it. */
         std::size_t memoryLimit{std::numeric_limits<std::size_t>::max()};
+        std::size_t fixedBytes{0};  ///< memory held beside the search for its whole run (the sweep's fields)
         RouterProgressCallback progress;
         std::chrono::steady_clock::time_point started{std::chrono::steady_clock::now()};
         double exclusionFactor{0.0};  ///< reported in progress only
@@ -75,6 +85,7 @@ namespace flexroute
         std::uint64_t nodesTouched{0};
         std::uint64_t excludedFinite{0}; ///< neighbours skipped with finite π_SG above the threshold
         std::uint64_t excludedInfinite{0};  ///< neighbours skipped with π_SG = inf
+        std::uint64_t reopened{0};       ///< closed nodes reopened (AStarPose only)
     };
 
     /** \brief One search of the routing roadmap between the virtual start node (joined to the start
@@ -90,6 +101,16 @@ namespace flexroute
           may be slightly more expensive than the optimum; never cheaper.
         - bidirectional A* with π_G forward and π_S backward; stops when either top key >= the best
           meeting cost (exact for admissible heuristics, near-optimal with these).
+        - A* with the pose bound (AStarPose): h = PoseBound::cost to the goal pose, the length of the
+          shortest curvature-bounded curve's lower bound and the least number of bends, which is
+          admissible but not consistent; closed nodes are reopened when a cheaper cost reaches them
+          (a reopened node's incoming steps are then always tested), so the first extraction of the
+          goal is the roadmap optimum. Exact.
+
+        With SearchSpec::directionAware, the π heuristics take the maximum of the field and the pose
+        bound (to the goal pose forward, from the start pose backward): still not admissible (the
+        field is not), far better informed where the ports point away from the grid path. Heuristic
+        values are computed once per node and side.
 
         Unidirectional searches test edges and start connections against the world lazily: a
         neighbour is relaxed with the edge's cost (bounds and clearance included) and only the step a
@@ -147,7 +168,8 @@ namespace flexroute
             std::vector<std::uint32_t> parent;
             std::vector<Via> via;
             std::vector<std::uint8_t> closed;
-            std::vector<std::uint8_t> testOnRelax;  // lazy searches: a step into it collided once
+            std::vector<std::uint8_t> testOnRelax;  // lazy searches: a step into it collided once (or it was closed, reopening searches)
+            std::vector<double> h;                   // the heuristic per slot, NaN until computed
             IndexedHeap heap;
             bool forward{true};
             SearchHeuristic heuristic{SearchHeuristic::None};
@@ -155,7 +177,8 @@ namespace flexroute
 
         void prepare(Side &side, bool forward, SearchHeuristic heuristic, std::uint32_t source);
         void grow(Side &side);
-        double heuristic(const Side &side, std::uint32_t slot) const;
+        double heuristic(Side &side, std::uint32_t slot) const;
+        double computeHeuristic(const Side &side, std::uint32_t slot) const;
         bool excluded(std::int64_t point, SearchOutcome &outcome) const;
         void relax(Side &side, Side *other, std::uint32_t from, std::uint32_t to, double cost, Via via,
                    SearchOutcome &outcome);
@@ -165,13 +188,18 @@ namespace flexroute
         void repair(Side &side, std::uint32_t u);
         std::vector<RouteStep> forwardSteps(const Side &side, std::uint32_t to) const;
         std::vector<RouteStep> backwardSteps(const Side &side, std::uint32_t from) const;
-        std::size_t memoryBytes(const Side &side) const;
+        /** Pops between two checks of the limits (time, cancellation, memory). */
+        static constexpr std::uint64_t kMemoryCheckInterval = 16;
+        void addTo(MemoryGauge &gauge, const Side &side, std::size_t incomingSlots) const;
+        bool overMemoryCap(const SearchControl &control, const Side &forward, const Side *backward) const;
 
         Roadmap &roadmap_;
         SearchSpec spec_;
         Eigen::Vector3d startPosition_;
         Eigen::Vector3d goalPosition_;
         bool lazy_;
+        bool reopen_;
+        PoseBound poseBound_;
         double best_{std::numeric_limits<double>::infinity()};
         std::uint32_t meeting_{0};
     };
