@@ -26,7 +26,22 @@ namespace flexroute
 
     DistanceResult MeshObstacle::closest(const Eigen::Vector3d &p) const
     {
-        const TriangleHit hit = bvh_.closest(p);
+        return resultOf(p, bvh_.closest(p));
+    }
+
+    DistanceResult MeshObstacle::closestBelow(const Eigen::Vector3d &p, double limit) const
+    {
+        const TriangleHit hit = bvh_.closestBelow(p, limit);
+        if (hit.triangle >= 0)
+            return resultOf(p, hit);
+        DistanceResult none;
+        none.distance = limit;
+        none.normal = Eigen::Vector3d::Zero();
+        return none;
+    }
+
+    DistanceResult MeshObstacle::resultOf(const Eigen::Vector3d &p, const TriangleHit &hit) const
+    {
         DistanceResult result;
         result.distance = hit.distance;
         result.point = hit.point;

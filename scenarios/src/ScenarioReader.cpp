@@ -668,7 +668,8 @@ namespace flexroute
         RoutingSettings readRouting(const Context &context, const YAML::Node &node, const std::string &path)
         {
             const MapReader map(context, node, path);
-            map.allowOnly({"grid_spacing", "direction_resolution", "strategy", "sweep", "weights", "time_limit"});
+            map.allowOnly(
+                {"grid_spacing", "direction_resolution", "strategy", "sweep", "weights", "time_limit", "polish"});
             RoutingSettings routing;
             if (map.has("grid_spacing"))
                 routing.gridSpacing = readPositiveLength(context, map.get("grid_spacing"), map.path("grid_spacing"));
@@ -683,6 +684,8 @@ namespace flexroute
                 routing.weights = readWeights(context, map.get("weights"), map.path("weights"));
             if (map.has("time_limit"))
                 routing.timeLimit = readPositive(context, map.get("time_limit"), map.path("time_limit"));
+            if (map.has("polish"))
+                routing.polish = readBool(context, map.get("polish"), map.path("polish"));
             return routing;
         }
 

@@ -301,6 +301,16 @@ namespace flexroute
         return hit.triangle >= 0 ? std::min(hit.distance, limit) : limit;
     }
 
+    TriangleHit TriangleBvh::closestBelow(const Eigen::Vector3d &p, double limit) const
+    {
+        TriangleHit hit;
+        if (limit > 0.0)
+            hit = closestWithin(p, limit * limit);
+        if (hit.triangle < 0)
+            hit.distance = limit;
+        return hit;
+    }
+
     TriangleHit TriangleBvh::closestWithin(const Eigen::Vector3d &p, double limitSq) const
     {
         TriangleHit best;

@@ -172,6 +172,30 @@ namespace flexroute
             return best;
         }
 
+        DistanceResult closestBelow(const Eigen::Vector3d &p, double limit) const
+        {
+            DistanceResult best;
+            best.distance = limit;
+            best.normal = Eigen::Vector3d::Zero();
+            if (field && bounds.contains(p) && field->value(p) - field->errorBound() >= limit)
+                return best;  // the field's lower bound of d already reaches the limit
+            const std::int64_t solid = solidBvh.closest(p, best, [&](std::uint32_t s) { return solids[s]->closest(p); });
+            if (solid >= 0)
+                best.obstacle = solidIndex[static_cast<std::size_t>(solid)];
+            for (std::size_t m = 0; m < meshes.size(); ++m)
+            {
+                if (!(best.distance > 0.0) || distanceToBox(meshBoxes[m], p) >= best.distance)
+                    continue;
+                const DistanceResult hit = meshes[m]->closestBelow(p, best.distance);
+                if (hit.distance < best.distance)
+                {
+                    best = hit;
+                    best.obstacle = meshIndex[m];
+                }
+            }
+            return best;
+        }
+
         /** An upper bound of d(p) from the field (+inf where it gives none): value >= min(d, cap) − B,
             so value + B < cap implies d <= value + B. */
         double fieldUpperBound(const Eigen::Vector3d &p) const
@@ -634,6 +658,10 @@ namespace flexroute
     double World::distance(const Eigen::Vector3d &p) const { return impl_->distance(p); }
     DistanceResult World::closest(const Eigen::Vector3d &p) const { return impl_->closest(p); }
     double World::distanceBelow(const Eigen::Vector3d &p, double limit) const { return impl_->distance(p, limit); }
+    DistanceResult World::closestBelow(const Eigen::Vector3d &p, double limit) const
+    {
+        return impl_->closestBelow(p, limit);
+    }
 
     double World::fieldDistance(const Eigen::Vector3d &p) const
     {

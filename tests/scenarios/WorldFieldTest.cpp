@@ -257,3 +257,71 @@ TEST(WorldField, RoutePortLegsUseThePortRadius)
     EXPECT_THROW(makeRouteCollisionTest(world, -1.0, 0.0, 0.0), InvalidArgument);
     EXPECT_THROW(world->isRouteFree(straight, 0.0, 5.0, 0.0), InvalidArgument);
 }
+
+TEST(WorldField, ClosestBelowIsTheExactDistanceAndItsGradientBelowTheLimit)
+{
+    // Solids and a mesh: below the limit closestBelow answers as the textbook distance does, with
+    // the unit gradient of d (checked by central differences of the independent reference); above
+    // it the limit with a zero normal and no obstacle.
+    Scenario s = basicScenario();
+    s.bounds = Bounds{{-100, -60, -60}, {100, 60, 60}};
+    s.obstacles.push_back({SphereSpec{{0, 0, 30}, 12.0}, "obstacles[0].sphere"});
+    s.obstacles.push_back({BoxSpec{{-50, 0, -20}, {20, 30, 10}, Eigen::Matrix3d::Identity()}, "obstacles[1].box"});
+    const std::string meshFile = scenariotest::tempPath("closest", "closest.stl");
+    worldtest::writeBinaryStl(meshFile, worldtest::torusTriangles(15.0, 5.0, 20, 10));
+    MeshSpec mesh;
+    mesh.file = meshFile;
+    mesh.translation = {50, 0, 0};
+    s.obstacles.push_back({mesh, "obstacles[2].mesh"});
+    worldtest::ReferenceWorld reference;
+    reference.obstacles = s.obstacles;
+    reference.meshTriangles.resize(3);
+    reference.meshBoxes.resize(3);
+    for (const Vector3d &c : worldtest::readBinaryStlCorners(meshFile))
+    {
+        reference.meshTriangles[2].push_back(c + mesh.translation);
+        reference.meshBoxes[2].extend(c + mesh.translation);
+    }
+    const auto world = World::build(s);
+    std::mt19937 rng(11);
+    std::uniform_real_distribution<double> x(-100, 100), yz(-60, 60);
+    int below = 0, checkedGradients = 0;
+    for (int i = 0; i < 5000; ++i)
+    {
+        const Vector3d p(x(rng), yz(rng), yz(rng));
+        const double exact = reference.distance(p);
+        for (double limit : {3.0, 15.0, 60.0})
+        {
+            const DistanceResult hit = world->closestBelow(p, limit);
+            if (exact >= limit + 1e-9)
+            {
+                EXPECT_EQ(hit.distance, limit);
+                EXPECT_EQ(hit.obstacle, -1);
+                EXPECT_EQ(hit.normal, Vector3d::Zero());
+                continue;
+            }
+            if (exact > limit - 1e-9)
+                continue;  // on the limit: either answer
+            ++below;
+            ASSERT_NEAR(hit.distance, exact, 1e-9) << p.transpose();
+            ASSERT_GE(hit.obstacle, 0);
+            EXPECT_NEAR(reference.obstacleDistance(static_cast<std::size_t>(hit.obstacle), p), exact, 1e-9);
+            EXPECT_NEAR(hit.normal.norm(), 1.0, 1e-9);
+            EXPECT_NEAR(std::abs(hit.distance), (p - hit.point).norm(), 1e-9);
+            const double h = 1e-5;
+            Vector3d gradient;
+            for (int axis = 0; axis < 3; ++axis)
+                gradient[axis] = (reference.distance(p + h * Vector3d::Unit(axis)) -
+                                  reference.distance(p - h * Vector3d::Unit(axis))) /
+                                 (2 * h);
+            if (std::abs(gradient.norm() - 1.0) < 1e-4)  // away from the medial axis and edges of |d|
+            {
+                ++checkedGradients;
+                EXPECT_LT((hit.normal - gradient).norm(), 1e-4) << p.transpose();
+            }
+        }
+    }
+    EXPECT_GT(below, 3000);
+    EXPECT_GT(checkedGradients, 3000);
+    std::remove(meshFile.c_str());
+}

@@ -20,6 +20,9 @@ namespace flexroute
 
         double signedDistance(const Eigen::Vector3d &p) const override;
         DistanceResult closest(const Eigen::Vector3d &p) const override;
+        /** \brief closest() when the surface comes closer than \e limit; otherwise distance \e limit,
+            a zero normal and obstacle -1 (subtrees beyond the limit are never opened). */
+        DistanceResult closestBelow(const Eigen::Vector3d &p, double limit) const;
         Eigen::AlignedBox3d boundingBox() const override { return bvh_.boundingBox(); }
         bool isSolid() const override { return false; }
 
@@ -27,6 +30,8 @@ namespace flexroute
         const TriangleBvh &bvh() const { return bvh_; }
 
     private:
+        DistanceResult resultOf(const Eigen::Vector3d &p, const TriangleHit &hit) const;
+
         TriangleBvh bvh_;
     };
 }  // namespace flexroute

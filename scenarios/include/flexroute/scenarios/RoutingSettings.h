@@ -75,6 +75,10 @@ namespace flexroute
         bool sweep{true};
         RoutingWeights weights;      ///< [weights] w_L, w_φ, w_N of Eq. 12, each finite and >= 0
         double timeLimit{60.0};      ///< [time_limit] for the whole solve [s], > 0
+        /** \brief [polish] polish the grid search's route (RoutePolisher: shortcuts by exact steering,
+            off-grid corners, fewer bends, the die per corner); the polished route never costs more
+            and never breaks a rule. Off = the paper's grid search alone, bit for bit. */
+        bool polish{true};
 
         double exclusionStart{0.1};  ///< first μ of Algorithm 1, >= 0
         double exclusionStep{0.1};   ///< μ increment of Algorithm 1, > 0

@@ -42,6 +42,10 @@ namespace flexroute
             the limit are never opened). */
         double distanceBelow(const Eigen::Vector3d &p, double limit) const;
 
+        /** \brief The nearest surface point to \e p when it lies closer than \e limit; triangle -1
+            (and distance \e limit) when none does. Subtrees beyond the limit are never opened. */
+        TriangleHit closestBelow(const Eigen::Vector3d &p, double limit) const;
+
         /** \brief True when some triangle comes closer than \e radius to the segment [a, b] (exact
             segment–triangle distance: endpoints vs faces, segment vs edges, and crossing). */
         bool segmentWithin(const Eigen::Vector3d &a, const Eigen::Vector3d &b, double radius) const;

@@ -96,6 +96,12 @@ namespace flexroute
         double distanceBelow(const Eigen::Vector3d &p, double limit) const;
         /** \brief d(p) with the closest surface point, the outward normal there and the obstacle. */
         DistanceResult closest(const Eigen::Vector3d &p) const;
+        /** \brief closest() where d(p) < \e limit; elsewhere distance \e limit, a zero normal and
+            obstacle -1. The normal is the gradient of d where d is differentiable (the unit vector from
+            the closest point to p, the outward normal inside a solid). Cheaper than closest() for a
+            small limit: the distance field's lower bound answers far points, and mesh and solid
+            subtrees beyond the limit are never opened. */
+        DistanceResult closestBelow(const Eigen::Vector3d &p, double limit) const;
 
         /** \brief The distance field at \e p (trilinear): for p in bounds() it lies in
             [min(d(p), fieldCap()) − fieldErrorBound(), d(p) + fieldErrorBound()]; outside bounds() it
