@@ -20,6 +20,11 @@ namespace flexroute
     /** \brief A measure of constraint violation v(x) >= 0 (0 = feasible; +inf or NaN = failed). */
     using ViolationFunction = std::function<double(const Eigen::VectorXd &)>;
 
+    /** \brief The derivatives of a problem at x: fills \e gradient (∇f, n values) and \e jacobian (the
+        m × n Jacobian of g) in the unscaled variables; returns false for a failed evaluation. */
+    using DerivativeFunction =
+        std::function<bool(const Eigen::VectorXd &x, Eigen::VectorXd &gradient, Eigen::MatrixXd &jacobian)>;
+
     /** \brief minimise f(x) subject to lower <= x <= upper and, for optimisers that support it, g(x) >= 0. */
     struct MinimizationProblem
     {
@@ -32,6 +37,10 @@ namespace flexroute
             v = 0 beats any point with v > 0, a smaller v beats a larger one, and f decides among
             points of equal v (Deb 2000). Empty: every point counts as feasible. */
         ViolationFunction violation;
+        /** Optional: ∇f and the Jacobian of g, which BarrierMinimizer uses instead of finite
+            differences (each call counts as one evaluation); IpoptMinimizer always differentiates
+            numerically. */
+        DerivativeFunction derivatives;
         /** Polled by the optimiser before and after every evaluation: when it asks to stop, the
             optimiser returns at once with its best point so far (an evaluation that was under way is
             discarded) and termination Cancelled or TimeLimit. Default: never stops. */
