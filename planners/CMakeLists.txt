@@ -5,4 +5,4 @@ file(GLOB FLEXROUTE_PLANNERS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DI
 flexroute_library(planners
   SOURCES ${FLEXROUTE_PLANNERS_SOURCES}
   PUBLIC_DEPS flexroute::scenarios flexroute::statespace flexroute_ompl
-  PRIVATE_DEPS Threads::Threads)
+  PRIVATE_DEPS flexroute::optimizers Threads::Threads)

@@ -7,6 +7,7 @@
 #include <sstream>
 
 #include "flexroute/planners/RoadmapSearch.h"
+#include "flexroute/planners/RoutePolisher.h"
 #include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
 
@@ -258,7 +259,21 @@ namespace flexroute
                 for (const RouteStep &step : outcome_.steps)
                     routeNodes += step.kind == RouteStep::Kind::Edge ? 1 : 0;
                 stats().routeNodes = routeNodes + (routeNodes > 0 ? 1 : 0);
+                if (settings_.polish)
+                    polish();
                 return finish(RouterStatus::Solved, "");
+            }
+
+            /** 5. Polishing of the route found (RoutePolisher), under the solve's deadline and
+                cancellation; the grid route stands unless a cheaper one passes every check. */
+            void polish()
+            {
+                report("polish", stats().heapExtractions, stats().exclusionFactor);
+                const RoutePolisher polisher(environment_, request_, roadmap_->cost(), settings_.gridSpacing);
+                RoutePolisher::Result polished = polisher.polish(result_.route, result_.cost, StopToken(cancel_, deadline_));
+                result_.route = std::move(polished.route);
+                result_.cost = polished.cost;
+                stats().polish = polished.stats;
             }
 
             std::string noRouteMessage(bool excludedSomething) const

@@ -26,6 +26,9 @@ namespace flexroute
         environment.freeDistance = tube * (1.0 + World::kTubeTolerance);
         environment.blockedDistance = tube;
         environment.distance = [world](const Eigen::Vector3d &p) { return world->distance(p); };
+        environment.closestBelow = [world](const Eigen::Vector3d &p, double limit) {
+            return world->closestBelow(p, limit);
+        };
         if (world->triangleCount() > 0)
         {
             environment.distanceBelow = [world](const Eigen::Vector3d &p, double limit) {

@@ -248,6 +248,28 @@ namespace flexroute
             return refined;
         }
 
+        RouteStats::Polish polishFrom(const Node &node)
+        {
+            RouteStats::Polish polish;
+            polish.gridLength = node.real("grid_length");
+            polish.gridCost = node.real("grid_cost");
+            polish.gridBends = static_cast<int>(node.count("grid_bends"));
+            polish.time = node.real("time");
+            if (node.has("improved"))
+                polish.improved = node.boolean("improved");
+            if (node.has("shortcuts"))
+                polish.shortcuts = static_cast<int>(node.count("shortcuts"));
+            if (node.has("removed_corners"))
+                polish.removedCorners = static_cast<int>(node.count("removed_corners"));
+            if (node.has("radius_changes"))
+                polish.radiusChanges = static_cast<int>(node.count("radius_changes"));
+            if (node.has("optimizations"))
+                polish.optimizations = static_cast<int>(node.count("optimizations"));
+            if (node.has("optimizer_iterations"))
+                polish.optimizerIterations = static_cast<int>(node.count("optimizer_iterations"));
+            return polish;
+        }
+
         RouteStats statsFrom(const Node &node)
         {
             RouteStats stats;
@@ -267,6 +289,8 @@ namespace flexroute
             const Node time = node.object("time");
             stats.time = {time.real("prepare"), time.real("sweep"), time.real("search"), time.real("refine"),
                           time.real("total")};
+            if (node.has("polish"))
+                stats.polish = polishFrom(node.object("polish"));
             return stats;
         }
 

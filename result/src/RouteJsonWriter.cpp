@@ -140,10 +140,24 @@ namespace flexroute
             return out;
         }
 
+        json jsonPolish(const RouteStats::Polish &polish)
+        {
+            return {{"grid_length", jsonReal(polish.gridLength)},
+                    {"grid_cost", jsonReal(polish.gridCost)},
+                    {"grid_bends", polish.gridBends},
+                    {"time", jsonReal(polish.time)},
+                    {"improved", polish.improved},
+                    {"shortcuts", polish.shortcuts},
+                    {"removed_corners", polish.removedCorners},
+                    {"radius_changes", polish.radiusChanges},
+                    {"optimizations", polish.optimizations},
+                    {"optimizer_iterations", polish.optimizerIterations}};
+        }
+
         json jsonStats(const RouteStats &stats)
         {
             const RouteStats::Times &t = stats.time;
-            return {{"strategy", toString(stats.strategy)},
+            json out{{"strategy", toString(stats.strategy)},
                     {"sweep", stats.sweep},
                     {"heap_extractions", stats.heapExtractions},
                     {"heap_size", stats.heapSize},
@@ -158,6 +172,9 @@ namespace flexroute
                       {"search", jsonReal(t.search)},
                       {"refine", jsonReal(t.refine)},
                       {"total", jsonReal(t.total)}}}};
+            if (stats.polish)
+                out["polish"] = jsonPolish(*stats.polish);
+            return out;
         }
 
         /** /1 holds one component at the top level: anything else would be lost silently. */

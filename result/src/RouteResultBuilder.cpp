@@ -79,6 +79,12 @@ namespace flexroute
             out.time.search = stats.searchTime;
             out.time.refine = loop ? loop->timings.refine : 0.0;
             out.time.total = times.total;
+            if (stats.polish.ran)
+                out.polish = RouteStats::Polish{stats.polish.gridLength,    stats.polish.gridCost,
+                                                stats.polish.gridBends,     stats.polish.time,
+                                                stats.polish.improved,      stats.polish.shortcuts,
+                                                stats.polish.removedCorners, stats.polish.radiusChanges,
+                                                stats.polish.optimizations, stats.polish.optimizerIterations};
             return out;
         }
 

@@ -10,6 +10,8 @@
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
 #include "flexroute/planners/WorldValidityChecker.h"
+#include "flexroute/scenarios/RouteCollisionTest.h"
+#include "flexroute/statespace/RouteMotionValidator.h"
 #include "flexroute/common/Errors.h"
 #include "flexroute/statespace/RouteStateSpace.h"
 
@@ -174,6 +176,10 @@ TEST(GridRouter, ThreeToriInSimpleSetup)
     og::SimpleSetup ss(space);
     ss.setStateValidityChecker(
         std::make_shared<WorldValidityChecker>(ss.getSpaceInformation(), world, scenario.component.radius));
+    const Component &component = scenario.component;
+    ss.getSpaceInformation()->setMotionValidator(std::make_shared<RouteMotionValidator>(
+        ss.getSpaceInformation(),
+        makeRouteCollisionTest(world, component.radius, component.clearance, component.minStraightLength)));
     setPorts(ss, scenario.start, scenario.goal);
     auto planner = std::make_shared<GridRouter>(ss.getSpaceInformation(),
                                                 makeWorldEnvironment(world, scenario.component),
@@ -182,8 +188,13 @@ TEST(GridRouter, ThreeToriInSimpleSetup)
     for (int cycle = 0; cycle < 2; ++cycle)
     {
         ASSERT_EQ(ss.solve(30.0), ob::PlannerStatus::EXACT_SOLUTION);
-        const Route &route = planner->lastResult().route;
+        const RouterResult &result = planner->lastResult();
+        const Route &route = result.route;
+        // The polished route (routing.polish is on by default), as the path OMPL checks.
+        ASSERT_TRUE(result.stats.polish.improved);
+        EXPECT_LT(route.length(), result.stats.polish.gridLength);
         expectPathReproducesRoute(ss.getSolutionPath(), *space, route);
+        EXPECT_TRUE(ss.getSolutionPath().check());
         EXPECT_TRUE(world->isRouteFree(route, 5.0, 5.0, 5.0));
         EXPECT_GT(route.length(), 430.0);
         EXPECT_LT(route.length(), 470.0);

@@ -44,6 +44,7 @@ namespace
         s.sweep = sweep;
         s.weights = RoutingWeights{1.0, 0.0, 0.5};
         s.timeLimit = 60.0;
+        s.polish = false;  // the roadmap search alone: what the brute-force references compute
         return s;
     }
 
@@ -253,12 +254,26 @@ TEST_P(StrategyVsBruteForce, CostMatchesExhaustiveDijkstra)
         EXPECT_LE(result.cost, 1.1 * optimum);
     }
     EXPECT_GT(result.stats.heapExtractions, 0u);
+    EXPECT_FALSE(result.stats.polish.ran);
     // A route other than the direct port-to-port connection (tested while connecting the ports) used
     // tested edges; in free space the direct straight is optimal and A* may take it testing none.
     if (result.route.segmentCount() > 1)
     {
         EXPECT_GT(result.stats.edgesChecked, 0u);
     }
+
+    // Polished (shortcuts only: the synthetic scene has no exact distance): the same grid route before
+    // polishing, a valid route after it, never dearer.
+    settings.polish = true;
+    NominalRouter polishing(scene.environment(), requestFor(ports), settings);
+    const RouterResult polished = polishing.solve();
+    expectValidRoute(polished, scene, ports, settings);
+    ASSERT_TRUE(polished.stats.polish.ran);
+    EXPECT_EQ(polished.stats.polish.gridCost, result.cost);
+    EXPECT_EQ(polished.stats.polish.gridLength, result.route.length());
+    EXPECT_EQ(polished.stats.polish.gridBends, result.route.bendCount());
+    EXPECT_LE(polished.cost, result.cost);
+    EXPECT_EQ(polished.stats.polish.improved, polished.cost < result.cost);
 }
 
 namespace

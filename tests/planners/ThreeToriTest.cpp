@@ -62,12 +62,14 @@ namespace
         return world;
     }
 
-    RouterResult routeTori(SearchStrategy strategy, bool sweep)
+    RouterResult routeTori(SearchStrategy strategy, bool sweep, bool polish = false, double spacing = 10.0)
     {
         const Scenario scenario = threeTori();
         RoutingSettings settings = scenario.routing;
         settings.strategy = strategy;
         settings.sweep = sweep;
+        settings.polish = polish;  // off: the strategies' grid routes, as Table 1 compares them
+        settings.gridSpacing = spacing;
         NominalRouter router(makeWorldEnvironment(toriWorld(), scenario.component), RouteRequest::fromScenario(scenario),
                              settings);
         return router.solve();
@@ -117,6 +119,26 @@ TEST(ThreeTori, SweepHeuristicStaysWithinHalfAPercentOfTheAdmissibleSearch)
     EXPECT_LE(fast.cost, 1.005 * exact.cost);
     EXPECT_LE(bidirectional.cost, 1.005 * exact.cost);
     EXPECT_LT(fast.stats.heapExtractions, exact.stats.heapExtractions);
+}
+
+TEST(ThreeTori, PolishedTenMillimetreRouteBeatsTheFiveMillimetreGrid)
+{
+    // Fig. 6(b): the 5 mm grid finds a shorter route than the 10 mm grid; polishing the 10 mm route
+    // (the default) must do at least as well as the finer grid search, an independent reference.
+    const Scenario scenario = threeTori();
+    const RouterResult coarse = routeTori(SearchStrategy::AStarSweep, true);
+    const RouterResult fine = routeTori(SearchStrategy::AStarSweep, true, false, 5.0);
+    const RouterResult polished = routeTori(SearchStrategy::AStarSweep, true, true);
+    expectFeasible(coarse, scenario);
+    expectFeasible(fine, scenario);
+    expectFeasible(polished, scenario);
+    EXPECT_LT(fine.cost, coarse.cost);
+    EXPECT_LT(polished.cost, fine.cost);
+    EXPECT_EQ(polished.stats.polish.gridCost, coarse.cost);
+    EXPECT_LE(polished.route.bendCount(), coarse.route.bendCount());
+    ::testing::Test::RecordProperty("grid_10mm", std::to_string(coarse.cost));
+    ::testing::Test::RecordProperty("grid_5mm", std::to_string(fine.cost));
+    ::testing::Test::RecordProperty("polished_10mm", std::to_string(polished.cost));
 }
 
 TEST(ThreeTori, LibrarySealedBoxHasNoRoute)

@@ -71,6 +71,7 @@ namespace flexroute::cli
                 ("weight-clearance", po::value<double>(), "override routing.weights.clearance (w_phi)")  //
                 ("weight-segments", po::value<double>(), "override routing.weights.segments (w_N)")  //
                 ("time-limit", po::value<double>(), "override routing.time_limit [s]")          //
+                ("polish", po::value<bool>(), "override routing.polish (true/false): polish the grid route")  //
                 ("refine-time-limit", po::value<double>()->default_value(kDefaultRefineTimeLimit),
                  "wall-time limit of all refinement [s], > 0 (inf: none); when it runs out the best "
                  "refined configuration so far is reported")  //
@@ -160,6 +161,8 @@ namespace flexroute::cli
                 routing.weights.segments = variables["weight-segments"].as<double>();
             if (variables.count("time-limit"))
                 routing.timeLimit = variables["time-limit"].as<double>();
+            if (variables.count("polish"))
+                routing.polish = variables["polish"].as<bool>();
         }
 
         /** What a route command produced: the router's answer and, when the loop ran, its result. */

@@ -30,6 +30,9 @@ namespace flexroute
            "no route" is then definite for this roadmap (its reachable part from one port holds no
            connection to the other). A sealed goal answers fast because the goal side runs dry
            after a few nodes.
+        5. With RoutingSettings::polish (the default), the route found is polished (RoutePolisher):
+           never dearer than the grid route, never breaking a rule; RouterStats::polish keeps the
+           grid route's figures. Off: the grid route, bit for bit.
 
         The router never prints; progress goes to the callback. The roadmap (and its validity cache)
         is kept after solve for inspection (GridRouter's planner data); each solve builds a fresh one. */

@@ -23,6 +23,23 @@ namespace flexroute
     /** \brief "solved", "no_route", "time_limit", "memory_limit", "cancelled". */
     const char *toString(RouterStatus status);
 
+    /** \brief What polishing did (RoutePolisher): the grid search's route before it, the moves made
+        and the time taken. */
+    struct PolishStats
+    {
+        bool ran{false};          ///< polishing ran (routing.polish and a solved grid search)
+        bool improved{false};     ///< the polished route replaced the grid route (else the grid route stands)
+        double gridLength{0.0};   ///< [mm] the grid search's route
+        double gridCost{0.0};     ///< its Eq. 12
+        int gridBends{0};         ///< its bends
+        int shortcuts{0};         ///< runs of corners replaced by exact steering
+        int removedCorners{0};    ///< corners whose angle went to zero, removed
+        int radiusChanges{0};     ///< corners given another die
+        int optimizations{0};     ///< continuous corner optimisations accepted
+        int optimizerIterations{0};  ///< optimiser iterations over all runs
+        double time{0.0};         ///< [s]
+    };
+
     /** \brief The statistics of the paper's Table 1 and the time of each phase. */
     struct RouterStats
     {
@@ -44,6 +61,7 @@ namespace flexroute
         double sweepTime{0.0};             ///< [s] the R³ sweep
         double searchTime{0.0};            ///< [s] all roadmap searches
         double totalTime{0.0};             ///< [s]
+        PolishStats polish;                ///< the polishing after the search (RoutingSettings::polish)
     };
 
     /** \brief The answer of NominalRouter::solve. */
@@ -61,7 +79,7 @@ namespace flexroute
     /** \brief Progress reported during a solve (the router never prints). */
     struct RouterProgress
     {
-        const char *phase{""};  ///< "prepare", "sweep", "search", "done"
+        const char *phase{""};  ///< "prepare", "sweep", "search", "polish", "done"
         std::uint64_t heapExtractions{0};
         double exclusionFactor{0.0};
         double elapsed{0.0};    ///< [s] since solve started

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 
+#include "flexroute/scenarios/DistanceResult.h"
 #include "flexroute/scenarios/Scenario.h"
 #include "flexroute/geometry/ConstructionSegment.h"
 
@@ -50,6 +51,13 @@ namespace flexroute
             edge (two end points at least that far decide any grid edge by the Lipschitz bound),
             which lets a mesh query stop early. */
         std::function<double(const Eigen::Vector3d &, double)> distanceBelow;
+        /** \brief Optional: the exact distance and its gradient, for the route polisher's clearance
+            constraints (RoutePolisher): d(p) with the closest obstacle point and the unit gradient of
+            d (DistanceResult::normal) where d(p) < \e limit; elsewhere distance \e limit and a zero
+            normal. Exact, like \e distance, so that a centre-line keeping d >= freeDistance passes
+            isSegmentFree. Without it (or with an infinite freeDistance) the polisher makes only the
+            moves that need no gradient (shortcuts, corner removal, die choice). */
+        std::function<DistanceResult(const Eigen::Vector3d &, double)> closestBelow;
         /** \brief See distance: a tube whose centre-line keeps d >= freeDistance is free. */
         double freeDistance{std::numeric_limits<double>::infinity()};
         /** \brief See distance: a centre-line point with d < blockedDistance collides. */

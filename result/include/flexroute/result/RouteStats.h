@@ -2,6 +2,7 @@
 #define FLEXROUTE_RESULT_ROUTESTATS_H
 
 #include <cstdint>
+#include <optional>
 
 #include "flexroute/scenarios/Scenario.h"
 
@@ -21,6 +22,23 @@ namespace flexroute
             double total{0.0};    ///< the whole run up to the result
         };
 
+        /** \brief `stats.polish`: the grid search's route before polishing, what polishing did and
+            its time (present when polishing ran; `nominal` is then the polished route, or the grid
+            route when nothing beat it). */
+        struct Polish
+        {
+            double gridLength{0.0};   ///< `grid_length` [mm]
+            double gridCost{0.0};     ///< `grid_cost`, Eq. 12
+            int gridBends{0};         ///< `grid_bends`
+            double time{0.0};         ///< `time` [s]
+            bool improved{false};     ///< extra key `improved`: the polished route replaced the grid route
+            int shortcuts{0};         ///< extra key
+            int removedCorners{0};    ///< extra key `removed_corners`
+            int radiusChanges{0};     ///< extra key `radius_changes`
+            int optimizations{0};     ///< extra key: corner optimisations accepted
+            int optimizerIterations{0};  ///< extra key `optimizer_iterations`: Ipopt iterations of all runs
+        };
+
         SearchStrategy strategy{SearchStrategy::AStarSweep};
         bool sweep{true};
         std::uint64_t heapExtractions{0};      ///< N_E
@@ -31,6 +49,7 @@ namespace flexroute
         std::uint64_t routeNodes{0};           ///< extra key
         double exclusionFactor{0.0};           ///< μ of the successful search (extra key)
         Times time;
+        std::optional<Polish> polish;          ///< `stats.polish`, when polishing ran
     };
 }  // namespace flexroute
 
