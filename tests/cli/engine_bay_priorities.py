@@ -3,7 +3,9 @@
 length {1, 0, 0}, clearance {0.01, 1, 0} and segment-count {1, 0, 1000} priorities must give three
 different routes, each passing the independent `flexroute verify`, with the length priority the
 shortest, the clearance priority the largest minimum clearance and the segment priority the fewest
-bends, each compared with the other two.
+bends, each compared with the other two. The three routes are the paper's grid search (`--polish
+false`); the length priority is then also routed with polishing (the default), which must verify and
+be no longer than its grid route.
 
 usage: engine_bay_priorities.py FLEXROUTE WORKDIR [GRID_SPACING]
 The bay is generated with `flexroute make-scene engine-bay --seed 1`; GRID_SPACING (default 40 mm, the
@@ -38,6 +40,24 @@ def distance_between(a, b):
     return max(min(sum((x - y) ** 2 for x, y in zip(p, q)) ** 0.5 for q in pb) for p in pa)
 
 
+def route_and_verify(flexroute, scenario, out_dir, name, polish):
+    """Routes the scenario (nominal only, with --polish POLISH), checks it with `flexroute verify` and
+    returns its nominal block."""
+    code, out, err = run([flexroute, "route", scenario, "-o", out_dir, "--nominal-only", "--quiet",
+                          "--polish", polish])
+    if code != 0:
+        fail("%s priority: route exited %d\n%s%s" % (name, code, out, err))
+    route_file = os.path.join(out_dir, "route.json")
+    code, out, err = run([flexroute, "verify", scenario, route_file, "--quiet"])
+    if code != 0:
+        fail("%s priority: verify exited %d:\n%s%s" % (name, code, out, err))
+    with open(route_file) as f:
+        nominal = json.load(f)["nominal"]
+    print("%-9s length %8.2f mm  min clearance %6.2f mm  bends %d  (%s)" % (
+        name, nominal["length"], nominal["min_clearance"], bends(nominal), out.strip().splitlines()[-1]))
+    return nominal
+
+
 def main():
     flexroute, workdir = sys.argv[1], sys.argv[2]
     spacing = sys.argv[3] if len(sys.argv) > 3 else "40"
@@ -59,19 +79,12 @@ def main():
             f.write(text.replace("\nrouting:\n", "\nrouting:\n  weights: {length: %s, clearance: %s, segments: %s}\n"
                                  "  grid_spacing: %s\n" % (w_length, w_clearance, w_segments, spacing), 1)
                     .replace("  grid_spacing: 20\n", "", 1))
-        out_dir = os.path.join(workdir, name)
-        code, out, err = run([flexroute, "route", scenario, "-o", out_dir, "--nominal-only", "--quiet"])
-        if code != 0:
-            fail("%s priority: route exited %d\n%s%s" % (name, code, out, err))
-        route_file = os.path.join(out_dir, "route.json")
-        code, out, err = run([flexroute, "verify", scenario, route_file, "--quiet"])
-        if code != 0:
-            fail("%s priority: verify exited %d:\n%s%s" % (name, code, out, err))
-        with open(route_file) as f:
-            nominal = json.load(f)["nominal"]
-        routes[name] = nominal
-        print("%-9s length %8.2f mm  min clearance %6.2f mm  bends %d  (%s)" % (
-            name, nominal["length"], nominal["min_clearance"], bends(nominal), out.strip().splitlines()[-1]))
+        routes[name] = route_and_verify(flexroute, scenario, os.path.join(workdir, name), name, "false")
+        if name == "length":
+            polished = route_and_verify(flexroute, scenario, os.path.join(workdir, "length-polished"),
+                                        "polished", "true")
+            if not polished["length"] <= routes[name]["length"]:
+                fail("the polished length-priority route is longer than its grid route")
 
     names = list(PRIORITIES)
     for i, a in enumerate(names):

@@ -25,10 +25,12 @@ def run(command):
 # The "time" objects ({"prepare": ..., "total": ...} in stats, {"route": ..., "refine": ...} per
 # feedback iteration) hold wall times; they contain no nested object.
 TIME_OBJECT = re.compile(r'"time": \{[^{}]*\}')
+# stats.polish.time is the polishing's wall time in seconds, a number.
+TIME_NUMBER = re.compile(r'"time": -?[0-9][0-9.eE+-]*')
 
 
 def without_timings(text):
-    return TIME_OBJECT.sub('"time": {}', text)
+    return TIME_NUMBER.sub('"time": 0', TIME_OBJECT.sub('"time": {}', text))
 
 
 def fail(message):

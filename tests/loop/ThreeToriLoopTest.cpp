@@ -19,6 +19,9 @@ namespace flexroute
         {
             Scenario scenario = readScenario(FLEXROUTE_SOURCE_DIR "/scenarios/three-tori.yaml");
             scenario.refinement->optimizer = optimizer;
+            // The paper's loop starts from the grid route (Fig. 6); a polished route presses against the
+            // clearance surface of the tori, which leaves the sagging hose no margin there.
+            scenario.routing.polish = false;
             const std::shared_ptr<const World> world = World::build(scenario);
             LoopOptions options;
             options.keepAcceptableStart = false;  // the optimiser's own q* must be acceptable

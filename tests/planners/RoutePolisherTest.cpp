@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "flexroute/common/Constants.h"
+#include "flexroute/common/Errors.h"
 #include "flexroute/geometry/Steering.h"
 #include "flexroute/planners/CornerPath.h"
 #include "flexroute/planners/NominalRouter.h"
@@ -270,13 +271,21 @@ TEST(RoutePolisher, CornerPressedAgainstASphereEndsTangentToItsClearanceSurface)
     EXPECT_LT(std::abs(at.tangent.dot((at.position - centre).normalized())), 2e-3);
 }
 
-TEST(RoutePolisher, NeverIncreasesTheCostAndNeverBreaksARuleOnRandomScenes)
+/** Randomized scenes in shards (each shard its own seed, so that the shards run in parallel): the
+    grid route of each case (routing.polish off) polished as NominalRouter's hook does, against the
+    exact checks. */
+class RandomScenes : public ::testing::TestWithParam<int>
 {
-    std::mt19937 random(20240515u);
+};
+
+TEST_P(RandomScenes, PolishingNeverIncreasesTheCostAndNeverBreaksARule)
+{
+    const int shard = GetParam();
+    std::mt19937 random(20240515u + static_cast<unsigned>(shard));
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     const auto between = [&](double a, double b) { return a + (b - a) * unit(random); };
     int cases = 0, improved = 0, fewerBends = 0;
-    for (int scene = 0; scene < 40; ++scene)
+    for (int scene = 0; scene < 5; ++scene)
     {
         std::vector<ObstacleSpec> obstacles;
         const int count = 2 + scene % 3;
@@ -313,32 +322,38 @@ TEST(RoutePolisher, NeverIncreasesTheCostAndNeverBreaksARuleOnRandomScenes)
             settings.weights = RoutingWeights{1.0, ports % 3 == 1 ? 0.01 : 0.0, ports % 3 == 2 ? 20.0 : 0.0};
             settings.polish = false;
             const RouteRequest request = RouteRequest::fromScenario(scenario);
-            const RouterResult grid = NominalRouter(makeWorldEnvironment(world, scenario.component), request, settings).solve();
+            const RoutingEnvironment environment = makeWorldEnvironment(world, scenario.component);
+            const RouterResult grid = NominalRouter(environment, request, settings).solve();
             if (!grid.solved())
                 continue;
-            settings.polish = true;
-            const RouterResult polished =
-                NominalRouter(makeWorldEnvironment(world, scenario.component), request, settings).solve();
-            ASSERT_TRUE(polished.solved()) << polished.message;
             ++cases;
-            SCOPED_TRACE("scene " + std::to_string(scene) + " ports " + std::to_string(ports));
-            EXPECT_EQ(polished.stats.polish.gridCost, grid.cost);
-            EXPECT_EQ(polished.stats.polish.gridLength, grid.route.length());
-            EXPECT_LE(polished.cost, grid.cost);
+            SCOPED_TRACE("shard " + std::to_string(shard) + " scene " + std::to_string(scene) + " ports " +
+                         std::to_string(ports));
+            // Eq. 12 as the test computes it, independently of the router's objects.
             const RoutingCost eq12(settings.weights, scenario.component.radius, settings.quadratureStep(),
                                    [&world](const Eigen::Vector3d &p) { return world->clearanceCost(p); });
+            ASSERT_NEAR(grid.cost, eq12.routeCost(grid.route), 1e-9 * grid.cost);
+            const RoutePolisher polisher(environment, request, eq12, settings.gridSpacing);
+            const RoutePolisher::Result polished = polisher.polish(grid.route, grid.cost);
+            EXPECT_EQ(polished.stats.gridCost, grid.cost);
+            EXPECT_EQ(polished.stats.gridLength, grid.route.length());
+            EXPECT_LE(polished.cost, grid.cost);
+            EXPECT_EQ(polished.stats.improved, polished.cost < grid.cost);
             EXPECT_NEAR(polished.cost, eq12.routeCost(polished.route), 1e-9 * polished.cost);
             expectRuleAbidingAndFree(polished.route, scenario, *world);
-            improved += polished.stats.polish.improved ? 1 : 0;
+            improved += polished.stats.improved ? 1 : 0;
             fewerBends += polished.route.bendCount() < grid.route.bendCount() ? 1 : 0;
         }
     }
     ::testing::Test::RecordProperty("cases", cases);
     ::testing::Test::RecordProperty("improved", improved);
     ::testing::Test::RecordProperty("fewer_bends", fewerBends);
-    EXPECT_GE(cases, 150);
+    EXPECT_GE(cases, 15);            // 25 drawn per shard; a few have an obstacle on a port or no route
     EXPECT_GE(improved, cases / 2);  // the polisher does something on most grid routes
 }
+
+// 8 shards of 25 cases: 200 randomized cases in all.
+INSTANTIATE_TEST_SUITE_P(RoutePolisher, RandomScenes, ::testing::Range(0, 8));
 
 TEST(RoutePolisher, IsDeterministicAndOffReproducesTheGridRoute)
 {
