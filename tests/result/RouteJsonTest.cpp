@@ -92,6 +92,7 @@ namespace
         stats.routeNodes = 9;
         stats.exclusionFactor = 1.5;
         stats.time = {0.21, 0.05, 0.09, 0.8, 1.2};
+        stats.polish = RouteStats::Polish{455.25, 460.5, 5, 0.125, true, 3, 1, 2, 4, 77};
         return result;
     }
 
@@ -226,6 +227,17 @@ TEST(RouteJson, ReadingGivesEveryWrittenValueBack)
     EXPECT_EQ(c.stats.exclusionFactor, 1.5);
     EXPECT_EQ(c.stats.time.refine, 0.8);
     EXPECT_EQ(c.stats.time.total, 1.2);
+    ASSERT_TRUE(c.stats.polish);
+    EXPECT_EQ(c.stats.polish->gridLength, 455.25);
+    EXPECT_EQ(c.stats.polish->gridCost, 460.5);
+    EXPECT_EQ(c.stats.polish->gridBends, 5);
+    EXPECT_EQ(c.stats.polish->time, 0.125);
+    EXPECT_TRUE(c.stats.polish->improved);
+    EXPECT_EQ(c.stats.polish->shortcuts, 3);
+    EXPECT_EQ(c.stats.polish->removedCorners, 1);
+    EXPECT_EQ(c.stats.polish->radiusChanges, 2);
+    EXPECT_EQ(c.stats.polish->optimizations, 4);
+    EXPECT_EQ(c.stats.polish->optimizerIterations, 77);
 }
 
 TEST(RouteJson, WriterFollowsTheContract)

@@ -397,6 +397,7 @@ TEST(ScenarioReader, DefaultsApplied)
     EXPECT_DOUBLE_EQ(s.routing.weights.clearance, 0.0);
     EXPECT_DOUBLE_EQ(s.routing.weights.segments, 0.0);
     EXPECT_DOUBLE_EQ(s.routing.timeLimit, 60.0);
+    EXPECT_TRUE(s.routing.polish);  // routing.polish: on unless the file says otherwise
     EXPECT_FALSE(s.refinement);
 
     const Scenario withBlocks = parse(kBase + "refinement: {}\nrouting: {weights: {clearance: 2}}\n");
@@ -534,6 +535,8 @@ TEST(ScenarioReader, NumberSpellings)
             << text;
     EXPECT_EQ(parse(kBase + "routing: {direction_resolution: +3}\n").routing.directionResolution, 3);
     EXPECT_FALSE(parse(kBase + "routing: {sweep: no}\n").routing.sweep);
+    EXPECT_FALSE(parse(kBase + "routing: {polish: false}\n").routing.polish);
+    EXPECT_TRUE(parse(kBase + "routing: {polish: yes}\n").routing.polish);
     for (const char *yes : {"true", "True", "TRUE", "yes", "on", "ON"})
         EXPECT_TRUE(parse(kBase + "routing: {sweep: " + yes + "}\n").routing.sweep) << yes;
     for (const char *no : {"false", "False", "FALSE", "no", "Off", "NO"})
@@ -913,6 +916,7 @@ namespace
             {"strategy case", kBase + "routing: {strategy: AStar-Sweep}\n", "routing.strategy", "unknown strategy"},
             {"strategy a list", kBase + "routing: {strategy: [dijkstra]}\n", "routing.strategy", "expected a string"},
             {"sweep a number", kBase + "routing: {sweep: 3}\n", "routing.sweep", "true or false"},
+            {"polish a number", kBase + "routing: {polish: 3}\n", "routing.polish", "true or false"},
             {"weight negative length", kBase + "routing: {weights: {length: -1}}\n", "routing.weights.length",
              "must be >= 0"},
             {"weight negative clearance", kBase + "routing: {weights: {clearance: -0.5}}\n",
