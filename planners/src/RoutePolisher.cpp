@@ -29,6 +29,9 @@ namespace flexroute
         constexpr double kMarginSteps[] = {1.0, 4.0, 16.0};
         /** A candidate must beat the current cost by this relative amount (round-off is no gain). */
         constexpr double kRelativeGain = 1e-12;
+        /** Removing a nearly straight corner may cost this much more (relative; w_N = 0 leaves only
+            the length's round-off of moving the neighbouring bends), never more than the grid route. */
+        constexpr double kBendRemovalSlack = 1e-6;
 
         /** A segment-wise tube test: each construction segment with the full tube or, on the port
             legs, with the port test. */
@@ -123,7 +126,11 @@ namespace flexroute
     {
     public:
         Run(const RoutePolisher &polisher, const Route &grid, double gridCost, const StopToken &stop)
-          : polisher_(polisher), stop_(stop), grid_(grid), current_{CornerPath::of(grid), grid, gridCost}
+          : polisher_(polisher)
+          , stop_(stop)
+          , grid_(grid)
+          , gridCost_(gridCost)
+          , current_{CornerPath::of(grid), grid, gridCost}
         {
         }
 
@@ -171,16 +178,20 @@ namespace flexroute
             Rejected     ///< it breaks a rule, leaves the bounds or collides
         };
 
-        /** Adopts \e path when its route costs less than the current one (or, with \e allowEqual,
-            no more) and passes the checks. */
-        Verdict judge(const CornerPath &path, bool allowEqual = false)
+        /** Adopts \e path when its route costs less than the current one (or, with \e forFewerBends,
+            no more than kBendRemovalSlack above it and still less than the grid route: one bend fewer
+            is worth that round-off) and passes the checks. */
+        Verdict judge(const CornerPath &path, bool forFewerBends = false)
         {
             const std::optional<Route> route = path.toRoute();
             if (!route)
                 return Verdict::NoRoute;
             const double cost = polisher_.cost(*route);
-            const double bar = allowEqual ? current_.cost : current_.cost - kRelativeGain * std::abs(current_.cost);
-            if (!(allowEqual ? cost <= bar : cost < bar))
+            const bool cheaper =
+                forFewerBends
+                    ? cost <= current_.cost + kBendRemovalSlack * std::abs(current_.cost) && cost < gridCost_
+                    : cost < current_.cost - kRelativeGain * std::abs(current_.cost);
+            if (!cheaper)
                 return Verdict::NotCheaper;
             if (!polisher_.isAcceptable(*route))
                 return Verdict::Rejected;
@@ -188,9 +199,9 @@ namespace flexroute
             return Verdict::Adopted;
         }
 
-        bool adopt(const CornerPath &path, bool allowEqual = false)
+        bool adopt(const CornerPath &path, bool forFewerBends = false)
         {
-            return judge(path, allowEqual) == Verdict::Adopted;
+            return judge(path, forFewerBends) == Verdict::Adopted;
         }
 
         // ---- 1. shortcuts ------------------------------------------------------------------------
@@ -381,6 +392,7 @@ namespace flexroute
         const RoutePolisher &polisher_;
         const StopToken &stop_;
         const Route &grid_;
+        double gridCost_;
         Candidate current_;
         PolishStats *stats_{nullptr};
     };
