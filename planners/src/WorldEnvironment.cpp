@@ -27,6 +27,9 @@ namespace flexroute
         environment.blockedDistance = tube;
         environment.routeDistanceFloor = port;
         environment.distance = [world](const Eigen::Vector3d &p) { return world->distance(p); };
+        environment.closestBelow = [world](const Eigen::Vector3d &p, double limit) {
+            return world->closestBelow(p, limit);
+        };
         if (world->triangleCount() > 0)
         {
             environment.distanceBelow = [world](const Eigen::Vector3d &p, double limit) {

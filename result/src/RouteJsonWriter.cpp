@@ -140,6 +140,20 @@ namespace flexroute
             return out;
         }
 
+        json jsonPolish(const RouteStats::Polish &polish)
+        {
+            return {{"grid_length", jsonReal(polish.gridLength)},
+                    {"grid_cost", jsonReal(polish.gridCost)},
+                    {"grid_bends", polish.gridBends},
+                    {"time", jsonReal(polish.time)},
+                    {"improved", polish.improved},
+                    {"shortcuts", polish.shortcuts},
+                    {"removed_corners", polish.removedCorners},
+                    {"radius_changes", polish.radiusChanges},
+                    {"optimizations", polish.optimizations},
+                    {"optimizer_iterations", polish.optimizerIterations}};
+        }
+
         json jsonStats(const RouteStats &stats)
         {
             const RouteStats::Times &t = stats.time;
@@ -160,6 +174,8 @@ namespace flexroute
                       {"total", jsonReal(t.total)}}}};
             if (stats.proof != NoRouteProof::None)
                 out["proof"] = toString(stats.proof);
+            if (stats.polish)
+                out["polish"] = jsonPolish(*stats.polish);
             return out;
         }
 
