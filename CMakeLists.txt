@@ -24,7 +24,7 @@ include(FlexrouteSanitizers)
 
 # The rooms, lower before higher: each one target flexroute::<room> with its headers under
 # <room>/include/flexroute/<room>/ (docs/architecture.md draws who may link whom).
-foreach(room common geometry statespace materials scenarios planners rod optimizers refinement loop result outputs scenes
+foreach(room common geometry statespace materials meshes scenarios planners rod optimizers refinement loop result outputs scenes
         benchmark)
   add_subdirectory(${room})
 endforeach()

@@ -1,7 +1,7 @@
-// libFuzzer target: arbitrary bytes as a mesh file. MeshLoader only reads files, so each input is
+// libFuzzer target: arbitrary bytes as a mesh file. MeshReader only reads files, so each input is
 // written to a private temporary file; the first byte picks the extension (the loader chooses its
 // reader by extension: STL, OBJ, PLY, OFF, glTF, GLB; MeshFuzzInput.h), the rest is the file.
-// MeshLoader must return a mesh whose triangles index existing, finite vertices, or throw
+// MeshReader must return a mesh whose triangles index existing, finite vertices, or throw
 // ScenarioError.
 #include <cstddef>
 #include <cstdint>
@@ -12,7 +12,7 @@
 
 #include <unistd.h>
 
-#include "flexroute/scenarios/MeshLoader.h"
+#include "flexroute/meshes/MeshReader.h"
 #include "flexroute/scenarios/ScenarioError.h"
 
 #include "MeshFuzzInput.h"
@@ -48,7 +48,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t *data, std::size_t size
     }
     try
     {
-        checkMesh(flexroute::MeshLoader::readFile(path, "obstacles[0].mesh"));
+        checkMesh(flexroute::MeshReader::readFile(path, "obstacles[0].mesh"));
     }
     catch (const flexroute::ScenarioError &)
     {

@@ -96,7 +96,7 @@ namespace
     {
         try
         {
-            MeshLoader::readFile(path, "obstacles[0].mesh", limits);
+            MeshReader::readFile(path, "obstacles[0].mesh", limits);
         }
         catch (const ScenarioError &error)
         {
@@ -195,7 +195,7 @@ TEST(MeshFormats, AssimpModelsReadAsAssimpReadsThem)
         // assimp refuses these for a material, name or texture-coordinate error; their boxes are fine.
         if (path.find("/wrongTypes/bad") != std::string::npos || path.find("/issue_3269/texcoord_crash") != std::string::npos)
         {
-            EXPECT_EQ(MeshLoader::readFile(path, "obstacles[0].mesh").triangleCount() % 2, 0u) << path;
+            EXPECT_EQ(MeshReader::readFile(path, "obstacles[0].mesh").triangleCount() % 2, 0u) << path;
             continue;
         }
         if (!reference.loaded || reference.triangles == 0)
@@ -203,7 +203,7 @@ TEST(MeshFormats, AssimpModelsReadAsAssimpReadsThem)
             EXPECT_NE(errorOf(path), "") << path << ": assimp finds no triangles, flexroute must refuse it";
             continue;
         }
-        const TriangleMesh mesh = MeshLoader::readFile(path, "obstacles[0].mesh");
+        const TriangleMesh mesh = MeshReader::readFile(path, "obstacles[0].mesh");
         EXPECT_EQ(mesh.triangleCount(), reference.triangles) << path;
         const double tolerance = 1e-5 * std::max(1.0, reference.box.sizes().norm());
         EXPECT_LT((mesh.boundingBox().min() - reference.box.min()).cwiseAbs().maxCoeff(), tolerance) << path;
@@ -423,10 +423,10 @@ TEST(MeshFormats, LimitsAreCheckedBeforeTheMemoryIsTaken)
     }
     const std::string instances = scenariotest::writeTestFile("mesh-formats", "five.gltf", five.dump());
     EXPECT_NE(errorOf(instances, four).find("past 4 triangles"), std::string::npos);
-    EXPECT_THROW(MeshLoader::readFile(instances, "obstacles[0].mesh", four), MeshTriangleLimitError);
+    EXPECT_THROW(MeshReader::readFile(instances, "obstacles[0].mesh", four), MeshTriangleLimitError);
     four.maxTriangles = 100;
     four.maxVertices = 12;
     EXPECT_NE(errorOf(instances, four).find("holds more than 12 vertices"), std::string::npos);
     EXPECT_NE(errorOf(ascii, four).find("holds more than 12 vertices"), std::string::npos);
-    EXPECT_EQ(MeshLoader::readFile(instances, "obstacles[0].mesh").triangleCount(), 5u);
+    EXPECT_EQ(MeshReader::readFile(instances, "obstacles[0].mesh").triangleCount(), 5u);
 }

@@ -7,7 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "flexroute/scenarios/MeshLoader.h"
+#include "flexroute/meshes/MeshReader.h"
 #include "flexroute/scenarios/ScenarioError.h"
 
 #include "fuzz/MeshFuzzInput.h"
@@ -39,7 +39,7 @@ TEST(MeshLoaderRegression, FuzzFoundInputsNeverAbort)
         const fs::path path = materialise(entry.path(), directory);
         try
         {
-            const flexroute::TriangleMesh mesh = flexroute::MeshLoader::readFile(path.string(), "obstacles[0].mesh");
+            const flexroute::TriangleMesh mesh = flexroute::MeshReader::readFile(path.string(), "obstacles[0].mesh");
             for (const auto &triangle : mesh.triangles)
                 for (auto index : triangle)
                     EXPECT_LT(index, mesh.vertices.size()) << path;

@@ -5,11 +5,11 @@
 
 #include <gtest/gtest.h>
 
-#include "flexroute/scenarios/MeshLoader.h"
+#include "flexroute/meshes/MeshReader.h"
 
 #include "ScenarioTestFiles.h"
 
-using flexroute::MeshLoader;
+using flexroute::MeshReader;
 using flexroute::TriangleMesh;
 
 namespace
@@ -48,7 +48,7 @@ TEST(OffReader, QuadsAreFannedAndExtraVertexAndFaceFieldsIgnored)
 
 TEST(OffReader, AssimpCubeModelIsTwelveTrianglesOfTheUnitCube)
 {
-    const TriangleMesh cube = MeshLoader::readFile(kAssimpModels + "/OFF/Cube.off", "obstacles[0].mesh");
+    const TriangleMesh cube = MeshReader::readFile(kAssimpModels + "/OFF/Cube.off", "obstacles[0].mesh");
     EXPECT_EQ(cube.triangleCount(), 12u);  // six quads
     const Eigen::AlignedBox3d box = cube.boundingBox();
     EXPECT_EQ(box.min(), Eigen::Vector3d::Constant(-0.5));

@@ -11,11 +11,11 @@
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
 
-#include "flexroute/scenarios/MeshLoader.h"
+#include "flexroute/meshes/MeshReader.h"
 
 #include "ScenarioTestFiles.h"
 
-using flexroute::MeshLoader;
+using flexroute::MeshReader;
 using flexroute::TriangleMesh;
 
 namespace
@@ -96,7 +96,7 @@ TEST(PlyReader, AssimpModelsMatchAssimpItself)
     for (const char *name : {"Wuson.ply", "cube.ply", "cube_binary.ply", "cube_uv.ply", "float-color.ply"})
     {
         const std::string path = kPlyModels + "/" + name;
-        const TriangleMesh mesh = MeshLoader::readFile(path, "obstacles[0].mesh");
+        const TriangleMesh mesh = MeshReader::readFile(path, "obstacles[0].mesh");
         const auto [triangles, box] = assimpReference(path);
         EXPECT_EQ(mesh.triangleCount(), triangles) << name;  // the models hold no degenerate triangles
         EXPECT_LT((mesh.boundingBox().min() - box.min()).cwiseAbs().maxCoeff(), 1e-6) << name;

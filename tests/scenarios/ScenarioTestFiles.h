@@ -44,7 +44,7 @@ namespace flexroute::scenariotest
     {
         try
         {
-            MeshLoader::readFile(path, keyPath);
+            MeshReader::readFile(path, keyPath);
         }
         catch (const ScenarioError &error)
         {
@@ -63,7 +63,7 @@ namespace flexroute::scenariotest
         /** Writes \e bytes as file \e name and reads it. */
         TriangleMesh read(const std::string &name, const std::string &bytes) const
         {
-            return MeshLoader::readFile(writeTestFile(folder, name, bytes), keyPath);
+            return MeshReader::readFile(writeTestFile(folder, name, bytes), keyPath);
         }
 
         /** Writes \e bytes as file \e name: the message reading it raises ("" if none). */

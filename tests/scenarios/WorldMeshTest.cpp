@@ -35,10 +35,10 @@ TEST(WorldMesh, SameMeshInStlObjPlyOffAgrees)
 {
     if (!std::filesystem::exists(kAssimpModels + "/STL/Wuson.stl"))
         GTEST_SKIP() << "assimp-testmodels not installed";
-    const TriangleMesh stl = MeshLoader::readFile(kAssimpModels + "/STL/Wuson.stl", "obstacles[0].mesh");
-    const TriangleMesh obj = MeshLoader::readFile(kAssimpModels + "/OBJ/WusonOBJ.obj", "obstacles[1].mesh");
-    const TriangleMesh ply = MeshLoader::readFile(kAssimpModels + "/PLY/Wuson.ply", "obstacles[2].mesh");
-    const TriangleMesh off = MeshLoader::readFile(kAssimpModels + "/OFF/Wuson.off", "obstacles[3].mesh");
+    const TriangleMesh stl = MeshReader::readFile(kAssimpModels + "/STL/Wuson.stl", "obstacles[0].mesh");
+    const TriangleMesh obj = MeshReader::readFile(kAssimpModels + "/OBJ/WusonOBJ.obj", "obstacles[1].mesh");
+    const TriangleMesh ply = MeshReader::readFile(kAssimpModels + "/PLY/Wuson.ply", "obstacles[2].mesh");
+    const TriangleMesh off = MeshReader::readFile(kAssimpModels + "/OFF/Wuson.off", "obstacles[3].mesh");
     EXPECT_GT(stl.triangleCount(), 1000u);
     EXPECT_EQ(obj.triangleCount(), stl.triangleCount());
     EXPECT_EQ(ply.triangleCount(), stl.triangleCount());
@@ -54,10 +54,10 @@ TEST(WorldMesh, DirectBinaryStlMatchesAsciiStl)
     const std::string binary = kAssimpModels + "/STL/Spider_binary.stl", ascii = kAssimpModels + "/STL/Spider_ascii.stl";
     if (!std::filesystem::exists(binary))
         GTEST_SKIP() << "assimp-testmodels not installed";
-    ASSERT_TRUE(MeshLoader::isBinaryStl(binary));
-    ASSERT_FALSE(MeshLoader::isBinaryStl(ascii));
-    const TriangleMesh b = MeshLoader::readFile(binary, "obstacles[0].mesh");
-    const TriangleMesh a = MeshLoader::readFile(ascii, "obstacles[0].mesh");
+    ASSERT_TRUE(MeshReader::isBinaryStl(binary));
+    ASSERT_FALSE(MeshReader::isBinaryStl(ascii));
+    const TriangleMesh b = MeshReader::readFile(binary, "obstacles[0].mesh");
+    const TriangleMesh a = MeshReader::readFile(ascii, "obstacles[0].mesh");
     EXPECT_EQ(a.triangleCount(), b.triangleCount());
     expectSameBox(a.boundingBox(), b.boundingBox(), 1e-3);
 }
@@ -67,11 +67,11 @@ TEST(WorldMesh, TwoCylinderEngineGlbLoads)
     const std::string glb = kAssimpModels + "/glTF2/2CylinderEngine-glTF-Binary/2CylinderEngine.glb";
     if (!std::filesystem::exists(glb))
         GTEST_SKIP() << "assimp-testmodels not installed";
-    const TriangleMesh engine = MeshLoader::readFile(glb, "obstacles[0].mesh");
+    const TriangleMesh engine = MeshReader::readFile(glb, "obstacles[0].mesh");
     EXPECT_GT(engine.triangleCount(), 10000u);
     EXPECT_TRUE(engine.boundingBox().sizes().allFinite());
     EXPECT_GT(engine.boundingBox().sizes().minCoeff(), 0.0);
-    const TriangleMesh gltf = MeshLoader::readFile(kAssimpModels + "/glTF2/BoxTextured-glTF/BoxTextured.gltf", "obstacles[1].mesh");
+    const TriangleMesh gltf = MeshReader::readFile(kAssimpModels + "/glTF2/BoxTextured-glTF/BoxTextured.gltf", "obstacles[1].mesh");
     EXPECT_EQ(gltf.triangleCount(), 12u);  // a cube
 }
 
@@ -80,7 +80,7 @@ TEST(WorldMesh, ErrorsNameKeyPathAndFile)
     auto expectError = [](const std::string &path, const std::string &needle) {
         try
         {
-            MeshLoader::readFile(path, "obstacles[4].mesh");
+            MeshReader::readFile(path, "obstacles[4].mesh");
             ADD_FAILURE() << "no error for " << path;
         }
         catch (const ScenarioError &e)
@@ -97,13 +97,13 @@ TEST(WorldMesh, ErrorsNameKeyPathAndFile)
     expectError(degenerate, "no triangles");
     const std::string emptyAscii = scenariotest::tempPath("world", "empty.stl");
     std::ofstream(emptyAscii) << "solid empty\nendsolid empty\n";
-    EXPECT_THROW(MeshLoader::readFile(emptyAscii, "obstacles[4].mesh"), ScenarioError);
+    EXPECT_THROW(MeshReader::readFile(emptyAscii, "obstacles[4].mesh"), ScenarioError);
     const std::string garbage = scenariotest::tempPath("world", "garbage.obj");
     std::ofstream(garbage) << "this is not a mesh\n";
-    EXPECT_THROW(MeshLoader::readFile(garbage, "obstacles[4].mesh"), ScenarioError);
+    EXPECT_THROW(MeshReader::readFile(garbage, "obstacles[4].mesh"), ScenarioError);
     if (std::filesystem::exists(kAssimpModels + "/invalid/empty.obj"))
     {
-        EXPECT_THROW(MeshLoader::readFile(kAssimpModels + "/invalid/empty.obj", "obstacles[4].mesh"), ScenarioError);
+        EXPECT_THROW(MeshReader::readFile(kAssimpModels + "/invalid/empty.obj", "obstacles[4].mesh"), ScenarioError);
     }
     for (const auto &f : {degenerate, emptyAscii, garbage})
         std::remove(f.c_str());

@@ -20,7 +20,7 @@
 #include <assimp/scene.h>
 #include <benchmark/benchmark.h>
 
-#include "flexroute/scenarios/MeshLoader.h"
+#include "flexroute/meshes/MeshReader.h"
 #include "flexroute/scenarios/World.h"
 
 using namespace flexroute;
@@ -109,7 +109,7 @@ namespace
         const std::string &file = sceneFile();
         std::size_t triangles = 0;
         for (auto _ : state)
-            triangles = MeshLoader::readFile(file, "obstacles[0].mesh").triangleCount();
+            triangles = MeshReader::readFile(file, "obstacles[0].mesh").triangleCount();
         state.counters["triangles"] = static_cast<double>(triangles);
     }
     BENCHMARK(BM_MeshLoadDirect)->MeasureProcessCPUTime()->Unit(benchmark::kMillisecond)->Iterations(3);

@@ -3,7 +3,7 @@
 
 #include "flexroute/scenarios/Obstacle.h"
 #include "flexroute/scenarios/TriangleBvh.h"
-#include "flexroute/scenarios/TriangleMesh.h"
+#include "flexroute/meshes/TriangleMesh.h"
 
 namespace flexroute
 {

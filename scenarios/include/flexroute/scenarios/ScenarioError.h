@@ -1,45 +1,15 @@
 #ifndef FLEXROUTE_SCENARIOS_SCENARIOERROR_H
 #define FLEXROUTE_SCENARIOS_SCENARIOERROR_H
 
-#include <string>
-
-#include "flexroute/common/Errors.h"
+#include "flexroute/common/InputError.h"
 
 namespace flexroute
 {
-    /** \brief A scenario that breaks a rule of the `flexroute-scenario/1` format (docs/scenario.md).
-
-        what() is one line: "<file>: <key path>: <problem>", e.g.
-        "three-tori.yaml: obstacles[3].torus.minor_radius: must be < major_radius (20), got 25".
-        The command line prints it and exits with status 2. */
-    class ScenarioError : public InvalidArgument
-    {
-    public:
-        ScenarioError(std::string file, std::string keyPath, std::string problem)
-          : InvalidArgument(compose(file, keyPath, problem))
-          , file_(std::move(file))
-          , keyPath_(std::move(keyPath))
-          , problem_(std::move(problem))
-        {
-        }
-
-        const std::string &file() const { return file_; }
-        const std::string &keyPath() const { return keyPath_; }
-        const std::string &problem() const { return problem_; }
-
-    private:
-        static std::string compose(const std::string &file, const std::string &keyPath, const std::string &problem)
-        {
-            std::string text = file.empty() ? std::string("<scenario>") : file;
-            if (!keyPath.empty())
-                text += ": " + keyPath;
-            return text + ": " + problem;
-        }
-
-        std::string file_;
-        std::string keyPath_;
-        std::string problem_;
-    };
+    /** \brief A scenario that breaks a rule of the `flexroute-scenario/1` or `/2` format
+        (docs/scenario.md), or a mesh file it references: "<file>: <key path>: <problem>". The
+        command line prints it and exits with status 2. One type with the mesh readers' errors
+        (meshes/), so that a mesh's problem is caught, and named, as the scenario's. */
+    using ScenarioError = InputError;
 }  // namespace flexroute
 
 #endif

@@ -7,7 +7,7 @@
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
-#include "flexroute/scenarios/TriangleMesh.h"
+#include "flexroute/meshes/TriangleMesh.h"
 
 namespace flexroute
 {

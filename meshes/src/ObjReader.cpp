@@ -4,7 +4,7 @@
 #include <cstdint>
 #include <vector>
 
-#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/common/InputError.h"
 
 #include "MeshText.h"
 
@@ -51,7 +51,7 @@ namespace flexroute
             [[noreturn]] void fail(const std::string &problem) const
             {
                 const std::string where = lineNumber_ > 0 ? " line " + std::to_string(lineNumber_) : "";
-                throw ScenarioError("", keyPath_ + ".file", "OBJ file '" + path_ + "'" + where + ": " + problem);
+                throw InputError("", keyPath_ + ".file", "OBJ file '" + path_ + "'" + where + ": " + problem);
             }
 
             /** The next logical line (physical lines ending in '\' joined); false at the end. */

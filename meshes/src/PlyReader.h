@@ -1,10 +1,10 @@
-#ifndef FLEXROUTE_SCENARIOS_SRC_PLYREADER_H
-#define FLEXROUTE_SCENARIOS_SRC_PLYREADER_H
+#ifndef FLEXROUTE_MESHES_SRC_PLYREADER_H
+#define FLEXROUTE_MESHES_SRC_PLYREADER_H
 
 #include <string>
 #include <string_view>
 
-#include "flexroute/scenarios/TriangleMesh.h"
+#include "flexroute/meshes/TriangleMesh.h"
 
 #include "MeshFile.h"
 
@@ -26,7 +26,7 @@ namespace flexroute
         static bool startsWithMagic(std::string_view text);
 
         /** \brief The triangles of the PLY file \e text (read from \e path).
-            \throws ScenarioError with key path \e keyPath + ".file" naming what is wrong: a header
+            \throws InputError with key path \e keyPath + ".file" naming what is wrong: a header
             without end_header, an unknown format or type, a missing vertex element or
             coordinate, counts the file cannot hold, a truncated body, a number that does not parse,
             a vertex index out of range, or the caps of \e budget. */

@@ -1,10 +1,10 @@
-#ifndef FLEXROUTE_SCENARIOS_SRC_STLREADER_H
-#define FLEXROUTE_SCENARIOS_SRC_STLREADER_H
+#ifndef FLEXROUTE_MESHES_SRC_STLREADER_H
+#define FLEXROUTE_MESHES_SRC_STLREADER_H
 
 #include <string>
 #include <string_view>
 
-#include "flexroute/scenarios/TriangleMesh.h"
+#include "flexroute/meshes/TriangleMesh.h"
 
 #include "MeshFile.h"
 
@@ -25,7 +25,7 @@ namespace flexroute
         static bool isBinary(std::string_view bytes);
 
         /** \brief The triangles of the STL file \e bytes (read from \e path).
-            \throws ScenarioError with key path \e keyPath + ".file" naming the line and what is
+            \throws InputError with key path \e keyPath + ".file" naming the line and what is
             wrong, or the triangle/vertex cap of \e budget. */
         static TriangleMesh parse(std::string_view bytes, const std::string &path, const std::string &keyPath,
                                   const mesh_file::Budget &budget);

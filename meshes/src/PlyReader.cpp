@@ -11,7 +11,7 @@
 #include <string_view>
 #include <vector>
 
-#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/common/InputError.h"
 
 #include "MeshText.h"
 
@@ -87,7 +87,7 @@ namespace flexroute
             return mesh_text::lowercase(text.substr(0, 3)) == "ply";
         }
 
-        /** Throws the loader's ScenarioError for one file. */
+        /** Throws the loader's InputError for one file. */
         class Failure
         {
         public:
@@ -95,7 +95,7 @@ namespace flexroute
 
             [[noreturn]] void operator()(const std::string &problem) const
             {
-                throw ScenarioError("", keyPath_ + ".file", "PLY file '" + path_ + "' " + problem);
+                throw InputError("", keyPath_ + ".file", "PLY file '" + path_ + "' " + problem);
             }
 
         private:

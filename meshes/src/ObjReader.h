@@ -1,10 +1,10 @@
-#ifndef FLEXROUTE_SCENARIOS_SRC_OBJREADER_H
-#define FLEXROUTE_SCENARIOS_SRC_OBJREADER_H
+#ifndef FLEXROUTE_MESHES_SRC_OBJREADER_H
+#define FLEXROUTE_MESHES_SRC_OBJREADER_H
 
 #include <string>
 #include <string_view>
 
-#include "flexroute/scenarios/TriangleMesh.h"
+#include "flexroute/meshes/TriangleMesh.h"
 
 #include "MeshFile.h"
 
@@ -20,7 +20,7 @@ namespace flexroute
     {
     public:
         /** \brief The triangles of the OBJ file \e text (read from \e path).
-            \throws ScenarioError with key path \e keyPath + ".file" naming the line and what is
+            \throws InputError with key path \e keyPath + ".file" naming the line and what is
             wrong (a coordinate or index that does not parse, an index of 0 or out of range), or the
             triangle/vertex cap of \e budget. */
         static TriangleMesh parse(std::string_view text, const std::string &path, const std::string &keyPath,

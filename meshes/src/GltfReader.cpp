@@ -13,7 +13,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/common/InputError.h"
 
 namespace flexroute
 {
@@ -220,7 +220,7 @@ namespace flexroute
         private:
             [[noreturn]] void fail(const std::string &problem) const
             {
-                throw ScenarioError("", keyPath_ + ".file", "glTF file '" + path_ + "' " + problem);
+                throw InputError("", keyPath_ + ".file", "glTF file '" + path_ + "' " + problem);
             }
             [[noreturn]] void failAt(const std::string &where, const std::string &problem) const
             {

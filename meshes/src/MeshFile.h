@@ -1,5 +1,5 @@
-#ifndef FLEXROUTE_SCENARIOS_SRC_MESHFILE_H
-#define FLEXROUTE_SCENARIOS_SRC_MESHFILE_H
+#ifndef FLEXROUTE_MESHES_SRC_MESHFILE_H
+#define FLEXROUTE_MESHES_SRC_MESHFILE_H
 
 // Internal: reading the files a mesh consists of (the mesh file itself, a glTF's buffers) safely,
 // and the caps every mesh reader keeps to.
@@ -9,7 +9,7 @@
 #include <string>
 #include <string_view>
 
-#include "flexroute/scenarios/MeshLoader.h"
+#include "flexroute/meshes/MeshReader.h"
 
 namespace flexroute::mesh_file
 {
@@ -37,7 +37,7 @@ namespace flexroute::mesh_file
         read, so a FIFO, a device or a directory is refused (never waited on), and a file larger
         than \e budget.bytes is refused before anything is allocated; the bytes read are taken
         from the budget.
-        \throws ScenarioError (key path \e keyPath + ".file") naming the file and the problem. */
+        \throws InputError (key path \e keyPath + ".file") naming the file and the problem. */
     std::string readRegularFile(const std::string &path, const std::string &what, Budget &budget,
                                 const std::string &keyPath);
 

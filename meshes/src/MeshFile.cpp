@@ -8,7 +8,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/common/InputError.h"
 
 namespace flexroute::mesh_file
 {
@@ -83,7 +83,7 @@ namespace flexroute::mesh_file
                                 const std::string &keyPath)
     {
         auto fail = [&](const std::string &problem) {
-            throw ScenarioError("", keyPath + ".file", what + " " + quotedPath(path) + " " + problem);
+            throw InputError("", keyPath + ".file", what + " " + quotedPath(path) + " " + problem);
         };
         // O_NONBLOCK: opening a FIFO for reading would otherwise wait for a writer, forever.
         const Descriptor fd(::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC | O_NOCTTY));
@@ -125,7 +125,7 @@ namespace flexroute::mesh_file
     void requireVertices(std::uintmax_t count, const Budget &budget, const std::string &path, const std::string &keyPath)
     {
         if (count > budget.vertices)
-            throw ScenarioError("", keyPath + ".file",
+            throw InputError("", keyPath + ".file",
                                 "mesh file " + quotedPath(path) + " holds more than " +
                                     std::to_string(budget.vertices) + " vertices (the limit of one mesh file)");
     }

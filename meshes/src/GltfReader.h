@@ -1,10 +1,10 @@
-#ifndef FLEXROUTE_SCENARIOS_SRC_GLTFREADER_H
-#define FLEXROUTE_SCENARIOS_SRC_GLTFREADER_H
+#ifndef FLEXROUTE_MESHES_SRC_GLTFREADER_H
+#define FLEXROUTE_MESHES_SRC_GLTFREADER_H
 
 #include <string>
 #include <string_view>
 
-#include "flexroute/scenarios/TriangleMesh.h"
+#include "flexroute/meshes/TriangleMesh.h"
 
 #include "MeshFile.h"
 
@@ -37,7 +37,7 @@ namespace flexroute
         /** \brief The triangles of the glTF or GLB file \e bytes, read from \e path; external
             buffers must lie in the folder tree \e referenceRoot ("" = \e path's folder) and take
             their bytes from \e budget.
-            \throws ScenarioError with key path \e keyPath + ".file". */
+            \throws InputError with key path \e keyPath + ".file". */
         static TriangleMesh parse(std::string_view bytes, const std::string &path, const std::string &keyPath,
                                   mesh_file::Budget &budget, const std::string &referenceRoot);
     };

@@ -5,7 +5,7 @@
 #include <cstring>
 #include <vector>
 
-#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/common/InputError.h"
 
 #include "MeshText.h"
 
@@ -103,7 +103,7 @@ namespace flexroute
 
             [[noreturn]] void fail(const std::string &problem) const
             {
-                throw ScenarioError("", keyPath_ + ".file",
+                throw InputError("", keyPath_ + ".file",
                                     "ASCII STL file '" + path_ + "' line " + std::to_string(lineNumber_) + ": " + problem);
             }
 
@@ -179,7 +179,7 @@ namespace flexroute
         if (first.empty() || mesh_text::lowercase(first[0]) != "solid")
         {
             const std::string count = bytes.size() >= kBinaryHeaderBytes ? std::to_string(binaryCount(bytes)) : "none";
-            throw ScenarioError("", keyPath + ".file",
+            throw InputError("", keyPath + ".file",
                                 "STL file '" + path + "' is neither binary (" + std::to_string(bytes.size()) +
                                     " bytes, but its header's triangle count " + count +
                                     " needs 84 + 50 per triangle: truncated?) nor ASCII (it does not start with 'solid')");

@@ -8,7 +8,7 @@
 #include <string_view>
 #include <vector>
 
-#include "flexroute/scenarios/ScenarioError.h"
+#include "flexroute/common/InputError.h"
 
 #include "MeshText.h"
 
@@ -87,7 +87,7 @@ namespace flexroute
         private:
             [[noreturn]] void fail(std::size_t lineNumber, const std::string &problem) const
             {
-                throw ScenarioError("", keyPath_ + ".file",
+                throw InputError("", keyPath_ + ".file",
                                     "OFF file '" + path_ + "' line " + std::to_string(lineNumber) + ": " + problem);
             }
 
@@ -95,7 +95,7 @@ namespace flexroute
             std::vector<std::string_view> headerAndCounts()
             {
                 if (lines_.empty())
-                    throw ScenarioError("", keyPath_ + ".file", "OFF file '" + path_ + "' is empty");
+                    throw InputError("", keyPath_ + ".file", "OFF file '" + path_ + "' is empty");
                 const ContentLine &first = lines_[next_];
                 if (!isHeaderKeyword(first.words[0]))
                     return lines_[next_++].words;

@@ -1,10 +1,10 @@
-#ifndef FLEXROUTE_SCENARIOS_SRC_OFFREADER_H
-#define FLEXROUTE_SCENARIOS_SRC_OFFREADER_H
+#ifndef FLEXROUTE_MESHES_SRC_OFFREADER_H
+#define FLEXROUTE_MESHES_SRC_OFFREADER_H
 
 #include <string>
 #include <string_view>
 
-#include "flexroute/scenarios/TriangleMesh.h"
+#include "flexroute/meshes/TriangleMesh.h"
 
 #include "MeshFile.h"
 
@@ -24,7 +24,7 @@ namespace flexroute
         static bool startsWithHeader(std::string_view text);
 
         /** \brief The triangles of the OFF file \e text (read from \e path).
-            \throws ScenarioError with key path \e keyPath + ".file" naming the line and what is
+            \throws InputError with key path \e keyPath + ".file" naming the line and what is
             wrong: 4OFF/nOFF/binary OFF, missing or impossible counts, a truncated vertex or face
             list, a number that does not parse, a face index out of range, or the caps of \e budget. */
         static TriangleMesh parse(std::string_view text, const std::string &path, const std::string &keyPath,
