@@ -4,4 +4,4 @@ file(GLOB FLEXROUTE_SCENARIOS_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_D
 flexroute_library(scenarios
   SOURCES ${FLEXROUTE_SCENARIOS_SOURCES}
   PUBLIC_DEPS flexroute::geometry
-  PRIVATE_DEPS fcl yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)
+  PRIVATE_DEPS flexroute::materials fcl yaml-cpp nlohmann_json::nlohmann_json Threads::Threads)

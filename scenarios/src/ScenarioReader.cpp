@@ -24,6 +24,10 @@
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
+#include "flexroute/materials/CircularSection.h"
+#include "flexroute/materials/ElasticMaterial.h"
+#include "flexroute/materials/MaterialPresets.h"
+#include "flexroute/materials/SectionStiffness.h"
 
 namespace flexroute
 {
@@ -31,7 +35,15 @@ namespace flexroute
     {
         namespace fs = std::filesystem;
 
-        constexpr const char *kFormatName = "flexroute-scenario/1";
+        constexpr const char *kFormat1 = "flexroute-scenario/1";
+        constexpr const char *kFormat2 = "flexroute-scenario/2";
+
+        /** The format a file declares; every key of /1 is a key of /2 (docs/scenario.md). */
+        enum class FormatVersion
+        {
+            V1,
+            V2
+        };
         /// Largest magnitude of any length or coordinate [mm]; keeps squares and sums finite downstream.
         constexpr double kMaxLength = 1e9;
         /// A direction or axis at most this long counts as zero (the same threshold as normalizedDirection).
@@ -114,11 +126,21 @@ namespace flexroute
             return text;
         }
 
-        /** The file name for messages and the folder meshes are resolved against. */
+        /** The file name for messages, the folder meshes are resolved against and, once read, the
+            format line (which keys are allowed depends on it). */
         class Context
         {
         public:
             Context(std::string file, std::string baseDir) : file_(std::move(file)), baseDir_(std::move(baseDir)) {}
+
+            Context(const Context &base, FormatVersion format, std::string formatLocation)
+              : file_(base.file_), baseDir_(base.baseDir_), format_(format), formatLocation_(std::move(formatLocation))
+            {
+            }
+
+            FormatVersion format() const { return format_; }
+            /** " (line N, column M)" of the format line, for messages about keys the format does not have. */
+            const std::string &formatLocation() const { return formatLocation_; }
 
             [[noreturn]] void fail(const std::string &keyPath, const std::string &problem) const
             {
@@ -136,6 +158,8 @@ namespace flexroute
         private:
             std::string file_;
             std::string baseDir_;
+            FormatVersion format_{FormatVersion::V1};
+            std::string formatLocation_;
         };
 
         /** A YAML map whose keys are checked: plain names, no duplicates, only the allowed ones. */
@@ -190,6 +214,7 @@ namespace flexroute
             }
 
             std::string path(const char *key) const { return childPath(path_, key); }
+            const std::string &ownPath() const { return path_; }
             const std::vector<std::string> &keys() const { return keys_; }
             const Context &context() const { return context_; }
 
@@ -200,6 +225,30 @@ namespace flexroute
             std::vector<std::string> keys_;
             std::vector<YAML::Mark> keyMarks_;
         };
+
+        // ---- format dispatch --------------------------------------------------------------------
+
+        /** A key that format /2 added is an error in a /1 file: older files stay exactly as strict. */
+        void rejectKeysOfFormat2(const MapReader &map, std::initializer_list<const char *> keysOfFormat2)
+        {
+            const Context &context = map.context();
+            if (context.format() != FormatVersion::V1)
+                return;
+            for (const char *key : keysOfFormat2)
+                if (map.has(key))
+                    context.fail(map.path(key), std::string("is a key of format ") + kFormat2 +
+                                                    ", but the file says \"format: " + kFormat1 + "\"" +
+                                                    context.formatLocation() + "; change the format line to use it");
+        }
+
+        /** Keys of format /2 that this reader does not implement yet (docs/scenario.md): rejected, never ignored. */
+        void rejectUnsupportedKeys(const MapReader &map, std::initializer_list<const char *> unsupported)
+        {
+            for (const char *key : unsupported)
+                if (map.has(key))
+                    map.context().fail(map.path(key), std::string("is a key of format ") + kFormat2 +
+                                                          " that this version of flexroute does not support yet");
+        }
 
         // ---- scalars -------------------------------------------------------------------------
 
@@ -565,25 +614,281 @@ namespace flexroute
             return bounds;
         }
 
-        Material readMaterial(const Context &context, const YAML::Node &node, const std::string &path)
+        // ---- component.material: stiffnesses (/1), or physics and presets (/2) ------------------
+
+        /** The /2 keys of component.material: a material and a section instead of the stiffnesses. */
+        constexpr std::initializer_list<const char *> kPhysicalMaterialKeys = {
+            "preset", "youngs_modulus", "shear_modulus", "poissons_ratio", "density", "inner_radius",
+            "added_mass_per_length"};
+
+        bool hasAnyKey(const MapReader &map, std::initializer_list<const char *> keys)
+        {
+            return std::any_of(keys.begin(), keys.end(), [&map](const char *key) { return map.has(key); });
+        }
+
+        /** The stiffness keys given in the file (format /1's material keys). */
+        struct GivenStiffness
+        {
+            std::optional<double> bending, torsional, axial, shear, massPerLength;
+        };
+
+        GivenStiffness readGivenStiffness(const MapReader &map)
+        {
+            const Context &context = map.context();
+            const auto positive = [&](const char *key) -> std::optional<double> {
+                if (!map.has(key))
+                    return std::nullopt;
+                return readPositive(context, map.get(key), map.path(key));
+            };
+            GivenStiffness given;
+            given.bending = positive("bending_stiffness");
+            given.torsional = positive("torsional_stiffness");
+            given.axial = positive("axial_stiffness");
+            given.shear = positive("shear_stiffness");
+            if (map.has("mass_per_length"))
+                given.massPerLength = readNonNegative(context, map.get("mass_per_length"), map.path("mass_per_length"));
+            return given;
+        }
+
+        /** Format /1's material: EI and the mass per length required, GJ = EI / 1.3 by default, EA and GA
+            left to the rod's solid-section defaults. */
+        Material readStiffnessMaterial(const MapReader &map)
+        {
+            const GivenStiffness given = readGivenStiffness(map);
+            map.required("bending_stiffness");
+            map.required("mass_per_length");
+            Material material;
+            material.bendingStiffness = *given.bending;
+            material.torsionalStiffness = given.torsional.value_or(material.bendingStiffness / kTorsionalStiffnessDivisor);
+            material.axialStiffness = given.axial;
+            material.shearStiffness = given.shear;
+            material.massPerLength = *given.massPerLength;
+            return material;
+        }
+
+        /** The /2 physics keys as written, each checked on its own; the preset's values are not merged in yet. */
+        struct GivenPhysics
+        {
+            const MaterialPreset *preset{nullptr};
+            std::optional<double> youngsModulus, shearModulus, poissonsRatio, density, addedMassPerLength;
+            double innerRadius{0.0};
+        };
+
+        const MaterialPreset *readPreset(const MapReader &map)
+        {
+            const Context &context = map.context();
+            const YAML::Node node = map.get("preset");
+            const std::string name = readString(context, node, map.path("preset"));
+            std::string known;
+            for (const MaterialPreset &preset : materialPresets())
+            {
+                if (preset.name == name)
+                    return &preset;
+                known += (known.empty() ? "" : ", ") + preset.name;
+            }
+            context.fail(map.path("preset"), "unknown material preset " + inQuotes(name) + " (known: " + known +
+                                                 "; docs/materials.md)", node);
+        }
+
+        double readPoissonsRatio(const MapReader &map)
+        {
+            const Context &context = map.context();
+            const YAML::Node node = map.get("poissons_ratio");
+            const double nu = readNumber(context, node, map.path("poissons_ratio"));
+            if (!(nu > -1.0 && nu <= 0.5))
+                context.fail(map.path("poissons_ratio"), "must be in (-1, 0.5], got " + formatNumber(nu), node);
+            return nu;
+        }
+
+        double readInnerRadius(const MapReader &map, double outerRadius)
+        {
+            const Context &context = map.context();
+            const YAML::Node node = map.get("inner_radius");
+            const double innerRadius = readNonNegativeLength(context, node, map.path("inner_radius"));
+            if (!(innerRadius < outerRadius))
+                context.fail(map.path("inner_radius"), "must be < component.radius (" + formatNumber(outerRadius) +
+                                                           "), got " + formatNumber(innerRadius), node);
+            return innerRadius;
+        }
+
+        GivenPhysics readGivenPhysics(const MapReader &map, double outerRadius)
+        {
+            const Context &context = map.context();
+            GivenPhysics given;
+            if (map.has("preset"))
+                given.preset = readPreset(map);
+            if (map.has("youngs_modulus"))
+                given.youngsModulus = readPositive(context, map.get("youngs_modulus"), map.path("youngs_modulus"));
+            if (map.has("shear_modulus"))
+                given.shearModulus = readPositive(context, map.get("shear_modulus"), map.path("shear_modulus"));
+            if (map.has("poissons_ratio"))
+                given.poissonsRatio = readPoissonsRatio(map);
+            if (given.shearModulus && given.poissonsRatio)
+                context.fail(map.path("poissons_ratio"), "is given together with shear_modulus; give one of them "
+                                                         "(G = E / (2 (1 + nu)))", map.get("poissons_ratio"));
+            if (map.has("density"))
+                given.density = readNonNegative(context, map.get("density"), map.path("density"));
+            if (map.has("inner_radius"))
+                given.innerRadius = readInnerRadius(map, outerRadius);
+            if (map.has("added_mass_per_length"))
+                given.addedMassPerLength =
+                    readNonNegative(context, map.get("added_mass_per_length"), map.path("added_mass_per_length"));
+            return given;
+        }
+
+        /** A stiffness written beside a key that determines it is ambiguous (scenario.md, format /2);
+            a stiffness beside a preset is not: the written stiffness wins. */
+        void rejectAmbiguousStiffness(const MapReader &map)
+        {
+            struct Determined
+            {
+                const char *stiffness;
+                std::array<const char *, 2> determinedBy;
+                const char *relation;
+            };
+            static const std::array<Determined, 5> kRules = {{
+                {"bending_stiffness", {"youngs_modulus", nullptr}, "EI = E I"},
+                {"axial_stiffness", {"youngs_modulus", nullptr}, "EA = E A"},
+                {"torsional_stiffness", {"shear_modulus", "poissons_ratio"}, "GJ = 2 G I"},
+                {"shear_stiffness", {"shear_modulus", "poissons_ratio"}, "GA = kappa G A"},
+                {"mass_per_length", {"density", "added_mass_per_length"},
+                 "mass_per_length = density A + added_mass_per_length"},
+            }};
+            for (const Determined &rule : kRules)
+            {
+                if (!map.has(rule.stiffness))
+                    continue;
+                for (const char *key : rule.determinedBy)
+                    if (key && map.has(key))
+                        map.context().fail(map.path(rule.stiffness),
+                                           std::string("is ambiguous: ") + key + " is given too and determines it (" +
+                                               rule.relation + "); give one of them", map.get(rule.stiffness));
+            }
+        }
+
+        /** E, G or nu, density and added mass: the written keys over the preset's. Empty when no E is known. */
+        std::optional<ElasticMaterial> mergedMaterial(const MapReader &map, const GivenPhysics &given)
+        {
+            std::optional<ElasticMaterial> material;
+            if (given.preset)
+                material = given.preset->material;
+            if (given.youngsModulus)
+            {
+                if (!material)
+                    material = ElasticMaterial{};
+                material->youngsModulus = *given.youngsModulus;
+            }
+            const char *orphan = given.shearModulus ? "shear_modulus" : given.poissonsRatio ? "poissons_ratio" : nullptr;
+            if (!material)
+            {
+                if (orphan)
+                    map.context().fail(map.path(orphan), "needs youngs_modulus (or a preset) to determine a stiffness",
+                                       map.get(orphan));
+                return std::nullopt;
+            }
+            if (given.shearModulus || given.poissonsRatio)
+            {
+                material->shearModulus = given.shearModulus;
+                material->poissonsRatio = given.poissonsRatio;
+            }
+            if (!material->shearModulus && !material->poissonsRatio)
+                map.context().fail(map.path("youngs_modulus"), "needs poissons_ratio or shear_modulus (or a preset)",
+                                   map.get("youngs_modulus"));
+            if (given.density)
+                material->density = *given.density;
+            material->addedMassPerLength = given.addedMassPerLength.value_or(0.0);
+            return material;
+        }
+
+        /** EI and GJ measured (no modulus known) on a hollow section: EA and GA of that section, with the
+            E and G that give EI and GJ (the solid-section default of the rod would be too stiff). */
+        SectionStiffness hollowSectionDefaults(double bendingStiffness, double torsionalStiffness,
+                                               const CircularSection &section)
+        {
+            const double secondMoment = section.secondMomentOfArea();
+            ElasticMaterial effective;
+            effective.youngsModulus = bendingStiffness / secondMoment;
+            effective.shearModulus = torsionalStiffness / (2.0 * secondMoment);
+            return sectionStiffness(effective, section);
+        }
+
+        /** E known (written or from the preset): every stiffness from the section, unless written. */
+        Material materialFromPhysics(const GivenStiffness &stiffness, const ElasticMaterial &elastic,
+                                     const CircularSection &section)
+        {
+            const SectionStiffness derived = sectionStiffness(elastic, section);
+            Material material;
+            material.bendingStiffness = stiffness.bending.value_or(derived.bendingStiffness);
+            material.torsionalStiffness = stiffness.torsional.value_or(derived.torsionalStiffness);
+            material.axialStiffness = stiffness.axial.value_or(derived.axialStiffness);
+            material.shearStiffness = stiffness.shear.value_or(derived.shearStiffness);
+            material.massPerLength = stiffness.massPerLength.value_or(derived.massPerLength);
+            return material;
+        }
+
+        /** No modulus known: EI (and GJ) as measured; EA and GA of the hollow section when inner_radius is
+            given (else the rod's solid defaults); the mass from the density when not written. */
+        Material materialFromMeasuredStiffness(const GivenStiffness &stiffness, const GivenPhysics &physics,
+                                               const CircularSection &section)
+        {
+            Material material;
+            material.bendingStiffness = *stiffness.bending;
+            material.torsionalStiffness =
+                stiffness.torsional.value_or(material.bendingStiffness / kTorsionalStiffnessDivisor);
+            material.axialStiffness = stiffness.axial;
+            material.shearStiffness = stiffness.shear;
+            if (section.innerRadius > 0.0)
+            {
+                const SectionStiffness hollow =
+                    hollowSectionDefaults(material.bendingStiffness, material.torsionalStiffness, section);
+                material.axialStiffness = stiffness.axial.value_or(hollow.axialStiffness);
+                material.shearStiffness = stiffness.shear.value_or(hollow.shearStiffness);
+            }
+            material.massPerLength = stiffness.massPerLength.value_or(
+                physics.density.value_or(0.0) * section.area() + physics.addedMassPerLength.value_or(0.0));
+            return material;
+        }
+
+        /** Format /2's material: a preset, E with G or nu, density, inner radius and added mass, each
+            stiffness written explicitly winning over what they give (docs/scenario.md). */
+        Material readPhysicalMaterial(const MapReader &map, double outerRadius)
+        {
+            const Context &context = map.context();
+            const GivenStiffness stiffness = readGivenStiffness(map);
+            const GivenPhysics physics = readGivenPhysics(map, outerRadius);
+            rejectAmbiguousStiffness(map);
+            const std::optional<ElasticMaterial> elastic = mergedMaterial(map, physics);
+            const CircularSection section{outerRadius, physics.innerRadius};
+            const bool massKnown = stiffness.massPerLength || physics.density || (elastic && physics.preset);
+            if (!massKnown)
+                context.fail(map.path("mass_per_length"),
+                             "required key is missing (give mass_per_length, density or a preset)");
+            if (!elastic && !stiffness.bending)
+                context.fail(map.path("bending_stiffness"),
+                             "required key is missing (give bending_stiffness, youngs_modulus or a preset)");
+            try
+            {
+                return elastic ? materialFromPhysics(stiffness, *elastic, section)
+                               : materialFromMeasuredStiffness(stiffness, physics, section);
+            }
+            catch (const InvalidArgument &error)
+            {
+                // Every key was checked above; this is a combination materials/ rejects.
+                context.fail(map.ownPath(), error.what());
+            }
+        }
+
+        Material readMaterial(const Context &context, const YAML::Node &node, const std::string &path,
+                              double outerRadius)
         {
             const MapReader map(context, node, path);
             map.allowOnly({"bending_stiffness", "torsional_stiffness", "axial_stiffness", "shear_stiffness",
-                           "mass_per_length"});
-            Material material;
-            material.bendingStiffness =
-                readPositive(context, map.required("bending_stiffness"), map.path("bending_stiffness"));
-            material.torsionalStiffness = material.bendingStiffness / kTorsionalStiffnessDivisor;
-            if (map.has("torsional_stiffness"))
-                material.torsionalStiffness =
-                    readPositive(context, map.get("torsional_stiffness"), map.path("torsional_stiffness"));
-            if (map.has("axial_stiffness"))
-                material.axialStiffness = readPositive(context, map.get("axial_stiffness"), map.path("axial_stiffness"));
-            if (map.has("shear_stiffness"))
-                material.shearStiffness = readPositive(context, map.get("shear_stiffness"), map.path("shear_stiffness"));
-            material.massPerLength =
-                readNonNegative(context, map.required("mass_per_length"), map.path("mass_per_length"));
-            return material;
+                           "mass_per_length", "preset", "youngs_modulus", "shear_modulus", "poissons_ratio", "density",
+                           "inner_radius", "added_mass_per_length"});
+            rejectKeysOfFormat2(map, kPhysicalMaterialKeys);
+            if (!hasAnyKey(map, kPhysicalMaterialKeys))
+                return readStiffnessMaterial(map);
+            return readPhysicalMaterial(map, outerRadius);
         }
 
         std::vector<double> readBendRadii(const Context &context, const YAML::Node &node, const std::string &path,
@@ -625,7 +930,8 @@ namespace flexroute
             component.minStraightLength =
                 readNonNegativeLength(context, map.required("min_straight_length"), map.path("min_straight_length"));
             if (map.has("material"))
-                component.material = readMaterial(context, map.get("material"), map.path("material"));
+                component.material =
+                    readMaterial(context, map.get("material"), map.path("material"), component.radius);
             if (map.has("preformed"))
                 component.preformed = readBool(context, map.get("preformed"), map.path("preformed"));
             return component;
@@ -733,19 +1039,29 @@ namespace flexroute
                                        formatVector(bounds.min) + ", max " + formatVector(bounds.max) + ")", node);
         }
 
-        Scenario readDocument(const Context &context, const YAML::Node &root)
+        FormatVersion readFormat(const Context &context, const YAML::Node &formatNode)
+        {
+            const std::string format = readString(context, formatNode, "format");
+            if (format == kFormat1)
+                return FormatVersion::V1;
+            if (format == kFormat2)
+                return FormatVersion::V2;
+            context.fail("format", std::string("must be exactly \"") + kFormat1 + "\" or \"" + kFormat2 + "\", got " +
+                                       inQuotes(format), formatNode);
+        }
+
+        Scenario readDocument(const Context &fileContext, const YAML::Node &root)
         {
             if (!root.IsMap())
-                context.fail("", "the top level must be a map of keys (format, name, component, start, goal, ...), "
-                                 "got " + describe(root), root);
+                fileContext.fail("", "the top level must be a map of keys (format, name, component, start, goal, ...), "
+                                     "got " + describe(root), root);
+            const YAML::Node formatNode = MapReader(fileContext, root, "").required("format");
+            const Context context(fileContext, readFormat(fileContext, formatNode), location(formatNode.Mark()));
             const MapReader top(context, root, "");
-            const YAML::Node formatNode = top.required("format");
-            const std::string format = readString(context, formatNode, "format");
-            if (format != kFormatName)
-                context.fail("format", std::string("must be exactly \"") + kFormatName + "\", got " + inQuotes(format),
-                             formatNode);
             top.allowOnly({"format", "name", "description", "bounds", "obstacles", "component", "start", "goal",
-                           "routing", "refinement", "extensions"});
+                           "routing", "refinement", "extensions", "clips", "zones", "components"});
+            rejectKeysOfFormat2(top, {"clips", "zones", "components"});
+            rejectUnsupportedKeys(top, {"clips", "zones", "components"});
 
             Scenario scenario;
             scenario.sourceFile = context.file();
@@ -900,7 +1216,7 @@ namespace flexroute
                                  std::to_string(kMaxScenarioBytes) + " bytes; put bulk geometry in mesh files)");
         const YAML::Node document = loadDocument(context, text);
         if (!document.IsDefined() || document.IsNull())
-            context.fail("", "is empty (no YAML document); expected a flexroute-scenario/1 map");
+            context.fail("", "is empty (no YAML document); expected a flexroute-scenario/1 or /2 map");
         try
         {
             return readDocument(context, document);

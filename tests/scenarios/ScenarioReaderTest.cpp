@@ -655,7 +655,7 @@ namespace
             {"comma then text", ",a", "", "not valid YAML"},
             // format and name
             {"format missing", replaced(kBase, "format: flexroute-scenario/1\n", ""), "format", "required"},
-            {"format wrong version", replaced(kBase, "flexroute-scenario/1", "flexroute-scenario/2"), "format",
+            {"format wrong version", replaced(kBase, "flexroute-scenario/1", "flexroute-scenario/3"), "format",
              "must be exactly"},
             {"format with trailing text", replaced(kBase, "flexroute-scenario/1", "flexroute-scenario/1.0"), "format",
              "must be exactly"},
@@ -743,7 +743,9 @@ namespace
             {"mass negative", withMaterial("{bending_stiffness: 0.48, mass_per_length: -0.1}"),
              "component.material.mass_per_length", "must be >= 0"},
             {"unknown material key", withMaterial("{bending_stiffness: 0.48, mass_per_length: 0.49, density: 1}"),
-             "component.material.density", "unknown key"},
+             "component.material.density", "is a key of format flexroute-scenario/2"},
+            {"unknown material key", withMaterial("{bending_stiffness: 0.48, mass_per_length: 0.49, colour: 1}"),
+             "component.material.colour", "unknown key"},
             // ports
             {"start missing", replaced(kBase, "start:\n  position: [0, 0, 0]\n  direction: [1, 0, 0]\n", ""), "start",
              "required"},

@@ -1,4 +1,4 @@
-format: flexroute-scenario/2
+format: flexroute-scenario/3
 name: bad
 bounds: {min: [-50, -50, -50], max: [250, 50, 50]}
 component: {radius: 2, min_bend_radius: 10, min_straight_length: 4}
