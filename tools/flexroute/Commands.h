@@ -18,6 +18,7 @@ namespace flexroute::cli
     /** \brief One subcommand: `args` excludes the program and subcommand names. */
     int runValidate(const std::vector<std::string> &args);
     int runRoute(const std::vector<std::string> &args);
+    int runSimulate(const std::vector<std::string> &args);
     int runVerify(const std::vector<std::string> &args);
     int runMakeScene(const std::vector<std::string> &args);
 }  // namespace flexroute::cli

@@ -19,6 +19,8 @@ namespace
     const Subcommand kSubcommands[] = {
         {"route", "route a scenario: nominal grid search (and refinement), writing DIR/route.json",
          &flexroute::cli::runRoute},
+        {"simulate", "the component's equilibrium at a given design on a nominal route (no optimisation)",
+         &flexroute::cli::runSimulate},
         {"validate", "check a scenario file and its world (meshes, ports) without routing",
          &flexroute::cli::runValidate},
         {"verify", "independently check a route.json against its scenario (rules, ports, collisions, figures)",
@@ -34,7 +36,7 @@ namespace
             std::fprintf(out, "  %-10s %s\n", command.name, command.summary);
         std::fprintf(out, "\n'flexroute <command> --help' describes a command's options.\n"
                           "Exit status: 0 solved, 1 no route, 2 invalid input, 3 internal error,\n"
-                          "130 interrupted by SIGINT/SIGTERM (route: nothing written).\n");
+                          "130 interrupted by SIGINT/SIGTERM (route, simulate: nothing written).\n");
     }
 }  // namespace
 

@@ -21,12 +21,14 @@ namespace flexroute
         NominalOnly,    ///< the route was found but refinement could not run (message says why)
         NoRoute,        ///< the router found no route (router.status says which kind)
         Cancelled,      ///< the cancellation flag was raised
-        TimeLimit       ///< LoopOptions::refineTimeLimit ran out: the best refined configuration found
+        TimeLimit,      ///< LoopOptions::refineTimeLimit ran out: the best refined configuration found
                         ///< so far is reported (refined; message says whether it is acceptable), or
                         ///< the nominal route only when no equilibrium had been found yet (!refined)
+        Simulated       ///< simulateRoute(): the equilibrium at a given design, no optimisation
     };
 
-    /** \brief "accepted", "not_accepted", "nominal_only", "no_route", "cancelled", "time_limit". */
+    /** \brief "accepted", "not_accepted", "nominal_only", "no_route", "cancelled", "time_limit",
+        "simulated". */
     const char *toString(LoopStatus status);
 
     /** \brief One point of a clearance profile: arc length [mm] and surface clearance [mm]. */
