@@ -95,11 +95,18 @@ namespace flexroute::cli
             try
             {
                 nominal.router.route = routeFromPieces(component.nominal->segments);
-                requireRouteAtPorts(nominal.router.route, scenario);
             }
             catch (const InvalidArgument &error)
             {
                 throw InvalidArgument(path + ": nominal." + error.what());
+            }
+            try
+            {
+                requireRouteAtPorts(nominal.router.route, scenario);
+            }
+            catch (const InvalidArgument &error)
+            {
+                throw InvalidArgument(path + ": nominal: " + error.what() + " of " + scenario.sourceFile);
             }
             nominal.router.status = RouterStatus::Solved;
             nominal.router.message = "read from " + path;
