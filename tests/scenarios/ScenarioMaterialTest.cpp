@@ -59,7 +59,7 @@ namespace
 
     constexpr double kRelative = 1e-12;
 
-    void expectNear(double actual, double expected) { EXPECT_NEAR(actual, expected, kRelative * std::abs(expected)); }
+    void expectRelativelyNear(double actual, double expected) { EXPECT_NEAR(actual, expected, kRelative * std::abs(expected)); }
 }  // namespace
 
 TEST(ScenarioMaterial, PresetGivesTheSolidSectionOfTheComponentRadius)
@@ -68,14 +68,14 @@ TEST(ScenarioMaterial, PresetGivesTheSolidSectionOfTheComponentRadius)
     const Material m = materialOf("{preset: epdm-hose}");
     const double E = 5.0e6, nu = 0.49, G = E / (2 * (1 + nu));
     const double I = secondMomentOf(5, 0), A = areaOf(5, 0);
-    expectNear(m.bendingStiffness, E * I);
+    expectRelativelyNear(m.bendingStiffness, E * I);
     EXPECT_NEAR(m.bendingStiffness, 2.454e-3, 1e-6);  // the solid EPDM hose
-    expectNear(m.torsionalStiffness, 2 * G * I);
+    expectRelativelyNear(m.torsionalStiffness, 2 * G * I);
     ASSERT_TRUE(m.axialStiffness && m.shearStiffness);
-    expectNear(*m.axialStiffness, E * A);
+    expectRelativelyNear(*m.axialStiffness, E * A);
     EXPECT_NEAR(*m.axialStiffness, 392.7, 0.05);
-    expectNear(*m.shearStiffness, cowper(nu, 0) * G * A);
-    expectNear(m.massPerLength, 1200 * A);
+    expectRelativelyNear(*m.shearStiffness, cowper(nu, 0) * G * A);
+    expectRelativelyNear(m.massPerLength, 1200 * A);
 }
 
 TEST(ScenarioMaterial, KeysBesideAPresetOverrideIt)
@@ -84,11 +84,11 @@ TEST(ScenarioMaterial, KeysBesideAPresetOverrideIt)
         "{preset: epdm-hose, youngs_modulus: 1.0e7, density: 1000, inner_radius: 3, added_mass_per_length: 0.03}");
     const double E = 1.0e7, nu = 0.49, G = E / (2 * (1 + nu));  // nu stays the preset's
     const double I = secondMomentOf(5, 3), A = areaOf(5, 3);
-    expectNear(m.bendingStiffness, E * I);
-    expectNear(m.torsionalStiffness, 2 * G * I);
-    expectNear(*m.axialStiffness, E * A);
-    expectNear(*m.shearStiffness, cowper(nu, 0.6) * G * A);
-    expectNear(m.massPerLength, 1000 * A + 0.03);
+    expectRelativelyNear(m.bendingStiffness, E * I);
+    expectRelativelyNear(m.torsionalStiffness, 2 * G * I);
+    expectRelativelyNear(*m.axialStiffness, E * A);
+    expectRelativelyNear(*m.shearStiffness, cowper(nu, 0.6) * G * A);
+    expectRelativelyNear(m.massPerLength, 1000 * A + 0.03);
 }
 
 TEST(ScenarioMaterial, AShearModulusBesideAPresetReplacesItsPoissonsRatio)
@@ -96,10 +96,10 @@ TEST(ScenarioMaterial, AShearModulusBesideAPresetReplacesItsPoissonsRatio)
     const Material m = materialOf("{preset: aluminium-tube, shear_modulus: 26.0e9, inner_radius: 4}");
     const double E = 68.9e9, G = 26.0e9, nu = E / (2 * G) - 1;
     const double I = secondMomentOf(5, 4), A = areaOf(5, 4);
-    expectNear(m.bendingStiffness, E * I);
-    expectNear(m.torsionalStiffness, 2 * G * I);
-    expectNear(*m.shearStiffness, cowper(nu, 0.8) * G * A);
-    expectNear(m.massPerLength, 2700 * A);
+    expectRelativelyNear(m.bendingStiffness, E * I);
+    expectRelativelyNear(m.torsionalStiffness, 2 * G * I);
+    expectRelativelyNear(*m.shearStiffness, cowper(nu, 0.8) * G * A);
+    expectRelativelyNear(m.massPerLength, 2700 * A);
 }
 
 TEST(ScenarioMaterial, AStiffnessGivenAloneWinsOverThePreset)
@@ -109,20 +109,20 @@ TEST(ScenarioMaterial, AStiffnessGivenAloneWinsOverThePreset)
     EXPECT_DOUBLE_EQ(m.massPerLength, 0.2);
     // the others still follow the preset's physics
     const double E = 15.0e6, nu = 0.45, G = E / (2 * (1 + nu));
-    expectNear(m.torsionalStiffness, 2 * G * secondMomentOf(5, 0));
-    expectNear(*m.axialStiffness, E * areaOf(5, 0));
+    expectRelativelyNear(m.torsionalStiffness, 2 * G * secondMomentOf(5, 0));
+    expectRelativelyNear(*m.axialStiffness, E * areaOf(5, 0));
 }
 
 TEST(ScenarioMaterial, ShearModulusAndPoissonsRatioGiveTheSameSection)
 {
     const Material withNu = materialOf("{youngs_modulus: 3.0e6, poissons_ratio: 0.5, density: 1100}");
     const Material withG = materialOf("{youngs_modulus: 3.0e6, shear_modulus: 1.0e6, density: 1100}");
-    expectNear(withG.bendingStiffness, withNu.bendingStiffness);
-    expectNear(withG.torsionalStiffness, withNu.torsionalStiffness);
-    expectNear(*withG.axialStiffness, *withNu.axialStiffness);
-    expectNear(*withG.shearStiffness, *withNu.shearStiffness);
-    expectNear(withG.massPerLength, withNu.massPerLength);
-    expectNear(withNu.torsionalStiffness, 2 * 1.0e6 * secondMomentOf(5, 0));
+    expectRelativelyNear(withG.bendingStiffness, withNu.bendingStiffness);
+    expectRelativelyNear(withG.torsionalStiffness, withNu.torsionalStiffness);
+    expectRelativelyNear(*withG.axialStiffness, *withNu.axialStiffness);
+    expectRelativelyNear(*withG.shearStiffness, *withNu.shearStiffness);
+    expectRelativelyNear(withG.massPerLength, withNu.massPerLength);
+    expectRelativelyNear(withNu.torsionalStiffness, 2 * 1.0e6 * secondMomentOf(5, 0));
 }
 
 TEST(ScenarioMaterial, MeasuredStiffnessOnAHollowSectionTakesThatSectionsStretchAndShear)
@@ -133,9 +133,9 @@ TEST(ScenarioMaterial, MeasuredStiffnessOnAHollowSectionTakesThatSectionsStretch
     const double E = 0.5 / I, G = 0.4 / (2 * I), nu = E / (2 * G) - 1;
     EXPECT_DOUBLE_EQ(m.bendingStiffness, 0.5);
     EXPECT_DOUBLE_EQ(m.torsionalStiffness, 0.4);
-    expectNear(*m.axialStiffness, E * A);
-    expectNear(*m.shearStiffness, cowper(nu, 0.8) * G * A);
-    expectNear(m.massPerLength, 1200 * A);
+    expectRelativelyNear(*m.axialStiffness, E * A);
+    expectRelativelyNear(*m.shearStiffness, cowper(nu, 0.8) * G * A);
+    expectRelativelyNear(m.massPerLength, 1200 * A);
 }
 
 TEST(ScenarioMaterial, MeasuredStiffnessOnASolidSectionLeavesStretchAndShearToTheRod)
@@ -144,7 +144,7 @@ TEST(ScenarioMaterial, MeasuredStiffnessOnASolidSectionLeavesStretchAndShearToTh
     EXPECT_DOUBLE_EQ(m.torsionalStiffness, 0.5 / 1.3);
     EXPECT_FALSE(m.axialStiffness);
     EXPECT_FALSE(m.shearStiffness);
-    expectNear(m.massPerLength, 1200 * areaOf(5, 0) + 0.1);
+    expectRelativelyNear(m.massPerLength, 1200 * areaOf(5, 0) + 0.1);
 }
 
 TEST(ScenarioMaterial, Format2ReadsFormat1MaterialsUnchanged)
