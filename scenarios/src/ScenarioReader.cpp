@@ -1065,6 +1065,7 @@ namespace flexroute
 
             Scenario scenario;
             scenario.sourceFile = context.file();
+            scenario.formatVersion = context.format() == FormatVersion::V2 ? 2 : 1;
             const YAML::Node nameNode = top.required("name");
             scenario.name = readString(context, nameNode, "name");
             if (!isValidName(scenario.name))

@@ -152,6 +152,8 @@ TEST(ScenarioMaterial, Format2ReadsFormat1MaterialsUnchanged)
     const std::string material = "{bending_stiffness: 0.48, axial_stiffness: 4.0e3, mass_per_length: 0.49}";
     const Scenario v1 = flexroute::parseScenario(format2WithMaterial(material, "flexroute-scenario/1"), "a", "");
     const Scenario v2 = flexroute::parseScenario(format2WithMaterial(material), "b", "");
+    EXPECT_EQ(v1.formatVersion, 1);
+    EXPECT_EQ(v2.formatVersion, 2);
     ASSERT_TRUE(v1.component.material && v2.component.material);
     EXPECT_EQ(v1.component.material->bendingStiffness, v2.component.material->bendingStiffness);
     EXPECT_EQ(v1.component.material->torsionalStiffness, v2.component.material->torsionalStiffness);

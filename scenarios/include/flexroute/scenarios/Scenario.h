@@ -22,6 +22,9 @@ namespace flexroute
         std::string name;
         std::string description;
         std::string sourceFile;   ///< the file it was read from ("" when built in code)
+        /** \brief The format line's version: 1 (`flexroute-scenario/1`) or 2 (`/2`, whose route.json is
+            to be `flexroute-route/2` by the contract; today's writer writes /1 for both). */
+        int formatVersion{1};
         std::optional<Bounds> bounds;  ///< absent: the World computes the documented default
         std::vector<ObstacleSpec> obstacles;
         Component component;
