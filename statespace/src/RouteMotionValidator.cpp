@@ -72,38 +72,54 @@ namespace flexroute
         return Route(std::move(segments));
     }
 
-    bool RouteMotionValidator::routeIsValid(const SteeredPath &path, Route &route) const
+    unsigned int RouteMotionValidator::sampleCount(const SteeredPath &path) const
     {
+        return std::max(1u, space_->validSegmentCountOfLength(path.length));
+    }
+
+    unsigned int RouteMotionValidator::firstInvalidSample(const ompl::base::State *s1, const ompl::base::State *s2,
+                                                          const SteeredPath &path, unsigned int n) const
+    {
+        ompl::base::State *probe = si_->allocState();
+        unsigned int j = 1;
+        for (; j < n; ++j)
+        {
+            space_->interpolateAlong(s1, s2, path, static_cast<double>(j) / n, probe);
+            if (!si_->isValid(probe))
+                break;
+        }
+        si_->freeState(probe);
+        return j;
+    }
+
+    bool RouteMotionValidator::isPathFree(const ompl::base::State *s1, const ompl::base::State *s2,
+                                          const SteeredPath &path, const Route &route) const
+    {
+        if (isFree_)
+            return isFree_(route);
+        const unsigned int n = sampleCount(path);
+        return firstInvalidSample(s1, s2, path, n) == n;
+    }
+
+    bool RouteMotionValidator::isSteeredMotionValid(const ompl::base::State *s1, const ompl::base::State *s2) const
+    {
+        const SteeredPath path = space_->steer(s1, s2);
         if (!path.connected())
             return false;
         if (path.count == 0)
             return true;  // identical poses: nothing to sweep
-        route = path.toRoute();
-        return route.checkManufacturing(space_->rules()).empty() && isFree(route);
+        const Route route = path.toRoute();
+        return route.checkManufacturing(space_->rules()).empty() && isPathFree(s1, s2, path, route);
     }
 
     bool RouteMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2) const
     {
-        Route route;
-        const bool valid = si_->isValid(s2) && si_->isValid(s1) && routeIsValid(space_->steer(s1, s2), route);
+        const bool valid = si_->isValid(s2) && si_->isValid(s1) && isSteeredMotionValid(s1, s2);
         if (valid)
             ++valid_;
         else
             ++invalid_;
         return valid;
-    }
-
-    bool RouteMotionValidator::isSteeredMotionValid(const ompl::base::State *s1, const ompl::base::State *s2) const
-    {
-        if (!si_->isValid(s2))
-            return false;
-        const SteeredPath path = space_->steer(s1, s2);
-        if (!path.connected())
-            return false;
-        if (path.count == 0)
-            return true;
-        const Route route = path.toRoute();
-        return route.checkManufacturing(space_->rules()).empty() && isFree(route);
     }
 
     bool RouteMotionValidator::checkMotion(const ompl::base::State *s1, const ompl::base::State *s2,
@@ -135,36 +151,33 @@ namespace flexroute
         const Route route = path.toRoute();
         if (!route.checkManufacturing(space_->rules()).empty())
             return reportStart();
-        const bool routeFree = isFree(route);
+
+        // Sample j = 0..n at arc length j/n · L; sample 0 is s1 (valid), sample n is s2.
+        // With a collision test the states along the route are only sampled when it reports a collision.
+        const unsigned int n = sampleCount(path);
+        unsigned int firstInvalidInside = isFree_ ? n : firstInvalidSample(s1, s2, path, n);
+        const bool routeFree = isFree_ ? isFree_(route) : firstInvalidInside == n;
         if (routeFree && endValid)
         {
             ++valid_;
             return true;
         }
-
-        // Sample j = 0..n at arc length j/n · L; sample 0 is s1 (valid), sample n is s2.
-        const unsigned int n = std::max(1u, space_->validSegmentCount(s1, s2));
-        unsigned int firstInvalid = endValid ? n + 1 : n;
-        ompl::base::State *probe = si_->allocState();
-        for (unsigned int j = 1; j < n && j < firstInvalid; ++j)
-        {
-            space_->interpolateAlong(s1, s2, path, static_cast<double>(j) / n, probe);
-            if (!si_->isValid(probe))
-                firstInvalid = j;
-        }
-        si_->freeState(probe);
+        if (isFree_)
+            firstInvalidInside = firstInvalidSample(s1, s2, path, n);
+        const unsigned int firstInvalid = firstInvalidInside < n ? firstInvalidInside : (endValid ? n + 1 : n);
 
         // Largest sample index whose route prefix is free, among the samples before the first invalid
-        // state. Freeness is monotone in the prefix length, so bisect.
+        // state. Freeness is monotone in the prefix length, so bisect. Without a collision test the
+        // samples are the test.
         unsigned int best = std::min(firstInvalid - 1, n);
-        if (!routeFree)
+        if (!routeFree && isFree_)
         {
             unsigned int low = 0;  // the empty prefix is free
             unsigned int high = std::min(best, n - 1);
             while (low < high)
             {
                 const unsigned int middle = low + (high - low + 1) / 2;
-                if (isFree(prefix(route, route.length() * middle / n)))
+                if (isFree_(prefix(route, route.length() * middle / n)))
                     low = middle;
                 else
                     high = middle - 1;
@@ -179,7 +192,7 @@ namespace flexroute
         for (; best > 0; best /= 2)
         {
             space_->interpolateAlong(s1, s2, path, static_cast<double>(best) / n, candidate);
-            if (isSteeredMotionValid(s1, candidate))
+            if (si_->isValid(candidate) && isSteeredMotionValid(s1, candidate))
                 break;
         }
         const double t = static_cast<double>(best) / n;

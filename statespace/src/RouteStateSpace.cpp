@@ -216,11 +216,15 @@ namespace flexroute
     unsigned int RouteStateSpace::validSegmentCount(const ompl::base::State *state1,
                                                     const ompl::base::State *state2) const
     {
+        return validSegmentCountOfLength(distance(state1, state2));
+    }
+
+    unsigned int RouteStateSpace::validSegmentCountOfLength(double length) const
+    {
         const double segment = getLongestValidSegmentLength();
         if (!(segment > 0.0) || !std::isfinite(segment))
             throw InvalidArgument("RouteStateSpace::validSegmentCount: longest valid segment is " +
                                   formatNumber(segment) + "; bound the position and call setup() first");
-        const double length = distance(state1, state2);
         if (!std::isfinite(length))
             return longestValidSegmentCountFactor_;
         const double limit = static_cast<double>(std::numeric_limits<unsigned int>::max() /

@@ -13,6 +13,14 @@ namespace flexroute
 {
     /** \brief R³×S² with construction-segment motions, in the spirit of OMPL's DubinsStateSpace.
 
+        Note that the distance (the steered route's length) is \b not a proper distance metric: it is
+        asymmetric and breaks the triangle inequality, so nearest-neighbour structures that rely on a
+        metric (ompl::NearestNeighborsGNAT) may miss true neighbours; OMPL's planners pick a
+        non-metric structure since isMetricSpace() is false. The space checks nothing about
+        obstacles or rules: a state is any pose within the bounds. Motions are checked by
+        RouteMotionValidator — install it, or OMPL falls back to a DiscreteMotionValidator that only
+        tests interpolated states.
+
         States are PoseStateSpace states (position, unit tangent). A motion from a to b is the route
         that Steering builds under the manufacturing rules given at construction:
         - distance(a, b) is the length of the steered route, and +inf when Steering finds no
@@ -115,6 +123,9 @@ namespace flexroute
             steered length L; 0 for identical poses, the factor alone for an unconnected pair.
             \throws InvalidArgument if setup() has not been run (no positive longest valid segment). */
         unsigned int validSegmentCount(const ompl::base::State *state1, const ompl::base::State *state2) const override;
+        /** \brief validSegmentCount() of a steered route of \e length [mm] (+inf: the factor alone).
+            \throws InvalidArgument as validSegmentCount(). */
+        unsigned int validSegmentCountOfLength(double length) const;
 
         /** \brief StateSpace::sanityChecks() without STATESPACE_INTERPOLATION,
             STATESPACE_TRIANGLE_INEQUALITY, STATESPACE_DISTANCE_BOUND and STATESPACE_DISTANCE_SYMMETRIC.
