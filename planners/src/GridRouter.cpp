@@ -12,6 +12,8 @@
 #include <ompl/geometric/PathGeometric.h>
 
 #include "flexroute/common/Errors.h"
+#include "flexroute/planners/NominalRouter.h"
+#include "flexroute/planners/RoutingEnvironment.h"
 #include "flexroute/statespace/RouteStateSpace.h"
 
 namespace flexroute
@@ -38,9 +40,56 @@ namespace flexroute
             }
             return bounds;
         }
+
+        /** Each construction segment sampled at the validity resolution of \e si (as RouteMotionValidator
+            samples a route without a collision test), each sample checked with si's validity checker. */
+        RoutingEnvironment environmentFromValidityChecker(const ompl::base::SpaceInformationPtr &si)
+        {
+            const RouteStateSpace &space = routeSpace(si);
+            RoutingEnvironment environment;
+            environment.bounds = spaceBounds(space);
+            const double step =
+                std::max(1e-6, space.getLongestValidSegmentLength() / std::max(1u, space.getValidSegmentCountFactor()));
+            environment.isSegmentFree = [si, step](const ConstructionSegment &segment) {
+                ompl::base::State *state = si->allocState();
+                const int n = std::max(1, static_cast<int>(std::ceil(segment.length() / step)));
+                bool free = true;
+                for (int i = 0; i <= n && free; ++i)
+                {
+                    const CurvePoint p = segment.evaluate(segment.length() * i / n);
+                    PoseStateSpace::setPose(state, p.position, p.tangent);
+                    free = si->isValid(state);
+                }
+                si->freeState(state);
+                return free;
+            };
+            return environment;
+        }
     }  // namespace
 
-    GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingEnvironment environment,
+    /** The RoutingEnvironment GridRouter searches with: the constructor's, or one made from the validity
+        checker in setup() (own). */
+    struct GridRouter::Environment
+    {
+        RoutingEnvironment environment;
+        bool own{false};
+    };
+
+    GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, const RoutingEnvironment &environment,
+                           RoutingSettings settings, double tubeRadius)
+      : GridRouter(si, std::make_unique<Environment>(Environment{environment, false}), std::move(settings), tubeRadius)
+    {
+        if (!environment_->environment.isSegmentFree)
+            throw InvalidArgument("GridRouter: the routing environment has no isSegmentFree");
+    }
+
+    GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingSettings settings, double tubeRadius)
+      : GridRouter(si, std::make_unique<Environment>(Environment{RoutingEnvironment{}, true}), std::move(settings),
+                   tubeRadius)
+    {
+    }
+
+    GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, std::unique_ptr<Environment> environment,
                            RoutingSettings settings, double tubeRadius)
       : ompl::base::Planner(si, "GridRouter")
       , environment_(std::move(environment))
@@ -57,12 +106,6 @@ namespace flexroute
         specs_.optimizingPaths = true;
         specs_.multithreaded = false;
         declareParameters();
-    }
-
-    GridRouter::GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingSettings settings, double tubeRadius)
-      : GridRouter(si, RoutingEnvironment{}, std::move(settings), tubeRadius)
-    {
-        ownEnvironment_ = true;
     }
 
     GridRouter::~GridRouter()
@@ -91,6 +134,8 @@ namespace flexroute
                              &GridRouter::getExclusionStart, "0.:0.1:10.");
         declareParam<double>("exclusion_step", this, &GridRouter::setExclusionStep, &GridRouter::getExclusionStep,
                              "0.01:0.01:1.");
+        declareParam<bool>("checker_thread_safe", this, &GridRouter::setCheckerThreadSafe,
+                           &GridRouter::getCheckerThreadSafe, "0,1");
         addPlannerProgressProperty("best cost REAL", [this]() { return std::to_string(bestCost_.load()); });
         addPlannerProgressProperty("expansions INTEGER", [this]() { return std::to_string(expansions_.load()); });
     }
@@ -103,37 +148,15 @@ namespace flexroute
         settings_.strategy = *strategy;
     }
 
-    RoutingEnvironment GridRouter::environmentFromValidityChecker() const
-    {
-        const RouteStateSpace &space = routeSpace(si_);
-        RoutingEnvironment environment;
-        environment.bounds = spaceBounds(space);
-        const ompl::base::SpaceInformationPtr si = si_;
-        const double step = std::max(1e-6, space.getLongestValidSegmentLength());
-        environment.isSegmentFree = [si, step](const ConstructionSegment &segment) {
-            ompl::base::State *state = si->allocState();
-            const int n = std::max(1, static_cast<int>(std::ceil(segment.length() / step)));
-            bool free = true;
-            for (int i = 0; i <= n && free; ++i)
-            {
-                const CurvePoint p = segment.evaluate(segment.length() * i / n);
-                PoseStateSpace::setPose(state, p.position, p.tangent);
-                free = si->isValid(state);
-            }
-            si->freeState(state);
-            return free;
-        };
-        return environment;
-    }
-
     void GridRouter::setup()
     {
         ompl::base::Planner::setup();
         routeSpace(si_);
-        if (ownEnvironment_)
-            environment_ = environmentFromValidityChecker();
-        if (!std::isfinite(environment_.bounds.min.sum()) || (environment_.bounds.max - environment_.bounds.min).minCoeff() <= 0.0)
-            environment_.bounds = spaceBounds(routeSpace(si_));
+        RoutingEnvironment &environment = environment_->environment;
+        if (environment_->own)
+            environment = environmentFromValidityChecker(si_);
+        if (!std::isfinite(environment.bounds.min.sum()) || (environment.bounds.max - environment.bounds.min).minCoeff() <= 0.0)
+            environment.bounds = spaceBounds(routeSpace(si_));
     }
 
     void GridRouter::freeMemory()
@@ -184,7 +207,10 @@ namespace flexroute
         request.goal = RouteStateSpace::steeringPose(goal->getState());
         request.rules = routeSpace(si_).rules();
         request.tubeRadius = tubeRadius_;
-        NominalRouter router(environment_, request, settings_);
+        RoutingSettings settings = settings_;
+        if (!checkerThreadSafe_)
+            settings.threads = 1;
+        NominalRouter router(environment_->environment, request, settings);
         try
         {
             result_ = router.solve(&cancel, [this](const RouterProgress &p) { expansions_ = p.heapExtractions; });
@@ -216,6 +242,11 @@ namespace flexroute
                                                            : ompl::base::PlannerStatus::TIMEOUT;
         }
         bestCost_ = result_.cost;
+        return addCheckedSolution() ? ompl::base::PlannerStatus::EXACT_SOLUTION : ompl::base::PlannerStatus::ABORT;
+    }
+
+    bool GridRouter::addCheckedSolution()
+    {
         auto path = std::make_shared<ompl::geometric::PathGeometric>(si_);
         const auto addPose = [&](const Pose &pose) {
             ompl::base::State *state = si_->allocState();
@@ -226,8 +257,15 @@ namespace flexroute
         addPose(result_.route.startPose());
         for (const ConstructionSegment &segment : result_.route.segments())
             addPose(segment.endPose());
+        if (!path->check())
+        {
+            OMPL_ERROR("%s: the router's route (%.6g mm) fails PathGeometric::check(): the routing environment "
+                       "accepts what the SpaceInformation's validity checker or motion validator rejects",
+                       getName().c_str(), result_.route.length());
+            return false;
+        }
         pdef_->addSolutionPath(path, false, 0.0, getName());
-        return ompl::base::PlannerStatus::EXACT_SOLUTION;
+        return true;
     }
 
     void GridRouter::getPlannerData(ompl::base::PlannerData &data) const

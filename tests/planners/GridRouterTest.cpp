@@ -1,3 +1,10 @@
+#include <algorithm>
+#include <cmath>
+#include <mutex>
+#include <set>
+#include <thread>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 #include <ompl/base/PlannerData.h>
@@ -10,7 +17,10 @@
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
 #include "flexroute/planners/WorldValidityChecker.h"
+#include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
+#include "flexroute/planners/RoutingEnvironment.h"
+#include "flexroute/statespace/RouteMotionValidator.h"
 #include "flexroute/statespace/RouteStateSpace.h"
 
 using namespace flexroute;
@@ -189,4 +199,146 @@ TEST(GridRouter, ThreeToriInSimpleSetup)
         EXPECT_LT(route.length(), 470.0);
         ss.clear();
     }
+}
+
+namespace
+{
+    /** A user's own problem, no World: a 240 mm box, a sphere of radius 40 in the middle, a tube of
+        radius 5 (the checker keeps the centre-line 45 mm from the centre), ports on opposite sides
+        so that the straight line runs through the sphere. */
+    struct UserSphereProblem
+    {
+        const Eigen::Vector3d centre{120, 120, 120};
+        const double clearRadius{45.0};
+        std::shared_ptr<RouteStateSpace> space;
+        std::shared_ptr<og::SimpleSetup> ss;
+
+        explicit UserSphereProblem(const ManufacturingRules &rules)
+          : space(std::make_shared<RouteStateSpace>(rules))
+        {
+            space->setBounds(Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(240.0));
+            ss = std::make_shared<og::SimpleSetup>(space);
+            const Eigen::Vector3d c = centre;
+            const double clear = clearRadius;
+            ss->setStateValidityChecker(
+                [c, clear](const ob::State *s) { return (PoseStateSpace::getPose(s).position - c).norm() >= clear; });
+            ss->getSpaceInformation()->setMotionValidator(
+                std::make_shared<RouteMotionValidator>(ss->getSpaceInformation()));
+            setPorts(*ss, Pose::make({20, 120, 120}, {1, 0, 0}), Pose::make({220, 120, 120}, {1, 0, 0}));
+        }
+
+        /** The closest approach of the path's steered routes to the centre, sampled every 0.05 mm. */
+        double closestApproach(const og::PathGeometric &path) const
+        {
+            double closest = kInfinity;
+            for (std::size_t i = 0; i + 1 < path.getStateCount(); ++i)
+                for (const CurveSample &sample : space->steeredRoute(path.getState(i), path.getState(i + 1)).sample(0.05))
+                    closest = std::min(closest, (sample.position - centre).norm());
+            return closest;
+        }
+    };
+
+    RoutingSettings coarseUserSettings()
+    {
+        RoutingSettings settings;  // the defaults but N_D = 1, for the test's time
+        settings.directionResolution = 1;
+        return settings;
+    }
+}  // namespace
+
+TEST(GridRouter, TakesTheRulesFromItsSpace)
+{
+    // The case of issue 17: default settings on a space with r_min 40, l_min 10. The settings carry
+    // no rules, so the route obeys the space's, and the path passes check() and a dense reference.
+    UserSphereProblem problem(ManufacturingRules(40.0, 10.0));
+    auto planner = std::make_shared<GridRouter>(problem.ss->getSpaceInformation(), coarseUserSettings());
+    problem.ss->setPlanner(planner);
+    ASSERT_EQ(problem.ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    const Route &route = planner->lastResult().route;
+    EXPECT_TRUE(route.checkManufacturing(problem.space->rules()).empty());
+    for (const ConstructionSegment &segment : route.segments())
+    {
+        if (segment.isBend())
+        {
+            EXPECT_GE(segment.radius(), 40.0 - 1e-9);
+        }
+    }
+    const og::PathGeometric &path = problem.ss->getSolutionPath();
+    EXPECT_TRUE(path.check());
+    expectPathReproducesRoute(path, *problem.space, route);
+    const double spacing = problem.space->getLongestValidSegmentLength() / problem.space->getValidSegmentCountFactor();
+    EXPECT_GE(problem.closestApproach(path), problem.clearRadius - 0.5 * spacing);
+    EXPECT_GT(route.length(), 200.0);  // around the sphere, not through it
+}
+
+TEST(GridRouter, NeverReportsAnExactSolutionThatCheckRejects)
+{
+    // An environment that disagrees with the SpaceInformation (it sees no sphere): the router's
+    // straight route is refused by check(), so no exact solution is reported.
+    UserSphereProblem problem(ManufacturingRules(40.0, 10.0));
+    RoutingEnvironment blind;
+    blind.bounds = Bounds{Eigen::Vector3d::Zero(), Eigen::Vector3d::Constant(240.0)};
+    blind.isSegmentFree = [](const ConstructionSegment &) { return true; };
+    auto planner = std::make_shared<GridRouter>(problem.ss->getSpaceInformation(), blind, coarseUserSettings(), 5.0);
+    problem.ss->setPlanner(planner);
+    EXPECT_EQ(problem.ss->solve(60.0), ob::PlannerStatus::ABORT);
+    EXPECT_TRUE(planner->lastResult().solved());
+    EXPECT_FALSE(problem.ss->haveExactSolutionPath());
+}
+
+TEST(GridRouter, CallsTheCheckerFromOneThreadUnlessToldThreadSafe)
+{
+    for (const bool threadSafe : {false, true})
+    {
+        UserSphereProblem problem(ManufacturingRules(40.0, 10.0));
+        std::mutex mutex;
+        std::set<std::thread::id> threads;
+        const Eigen::Vector3d centre = problem.centre;
+        problem.ss->setStateValidityChecker([&, centre](const ob::State *s) {
+            {
+                const std::lock_guard<std::mutex> lock(mutex);
+                threads.insert(std::this_thread::get_id());
+            }
+            return (PoseStateSpace::getPose(s).position - centre).norm() >= 45.0;
+        });
+        RoutingSettings settings = coarseUserSettings();
+        settings.threads = 2;
+        auto planner = std::make_shared<GridRouter>(problem.ss->getSpaceInformation(), settings);
+        EXPECT_FALSE(planner->getCheckerThreadSafe());
+        EXPECT_TRUE(planner->params().setParam("checker_thread_safe", threadSafe ? "1" : "0"));
+        problem.ss->setPlanner(planner);
+        ASSERT_EQ(problem.ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+        if (threadSafe)
+        {
+            EXPECT_GE(threads.size(), 2u);  // the sweep's second field on its own thread
+        }
+        else
+        {
+            ASSERT_EQ(threads.size(), 1u);
+            EXPECT_EQ(*threads.begin(), std::this_thread::get_id());
+        }
+    }
+}
+
+TEST(GridRouter, ReportsTheBestCostAsProgressOnceARouteExists)
+{
+    // The progress property is sampled from another thread while solve() runs; the validity checker
+    // reads it during solve() (the final check of the path comes after the route is known).
+    UserSphereProblem problem(ManufacturingRules(40.0, 10.0));
+    std::shared_ptr<GridRouter> planner;
+    std::vector<double> seen;
+    const Eigen::Vector3d centre = problem.centre;
+    problem.ss->setStateValidityChecker([&, centre](const ob::State *s) {
+        seen.push_back(std::stod(planner->getPlannerProgressProperties().at("best cost REAL")()));
+        return (PoseStateSpace::getPose(s).position - centre).norm() >= 45.0;
+    });
+    planner = std::make_shared<GridRouter>(problem.ss->getSpaceInformation(), coarseUserSettings());
+    problem.ss->setPlanner(planner);
+    ASSERT_EQ(problem.ss->solve(60.0), ob::PlannerStatus::EXACT_SOLUTION);
+    ASSERT_FALSE(seen.empty());
+    EXPECT_TRUE(std::isinf(seen.front()));  // no route at the first test
+    const auto finite = std::find_if(seen.begin(), seen.end(), [](double c) { return std::isfinite(c); });
+    ASSERT_NE(finite, seen.end());
+    EXPECT_NEAR(*finite, planner->lastResult().cost, 1e-5);
+    EXPECT_TRUE(std::all_of(finite, seen.end(), [&](double c) { return c == *finite; }));
 }

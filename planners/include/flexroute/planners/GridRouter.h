@@ -8,12 +8,13 @@
 
 #include <ompl/base/Planner.h>
 
-#include "flexroute/planners/NominalRouter.h"
-#include "flexroute/planners/RoutingEnvironment.h"
+#include "flexroute/planners/RouterResult.h"
 #include "flexroute/scenarios/RoutingSettings.h"
 
 namespace flexroute
 {
+    struct RoutingEnvironment;
+
     /** \brief The NominalRouter of Hermansson et al., "Automatic routing of flexible 1D components
         with functional and manufacturing constraints", Computer-Aided Design 79 (2016), as an OMPL
         planner on RouteStateSpace.
@@ -32,32 +33,50 @@ namespace flexroute
         and a RoutingObjective with the router's weights, radius and quadrature step gives the path
         the router's cost (Simpson per construction segment, as the router sums it).
 
-        Collision: the RoutingEnvironment given at construction (e.g. makeWorldEnvironment), or,
-        without one, construction segments sampled at the space's validity resolution and checked
-        with the SpaceInformation's state validity checker.
+        One source for the problem: the ports are the problem definition's start and goal states,
+        the manufacturing rules the RouteStateSpace's (RouteStateSpace::rules(); the settings carry
+        none), so the route always obeys the space's rules.
 
-        The problem is OMPL's: the ports are the problem definition's start and goal states, the
-        manufacturing rules the RouteStateSpace's (RouteStateSpace::rules()); only the tube radius
-        (for the cross-section A of Eq. 12's clearance term) is given at construction.
+        What it checks. The search tests construction segments with the RoutingEnvironment given at
+        construction (e.g. makeWorldEnvironment: swept tubes against a World), or, without one,
+        samples each segment at the space's validity resolution (longest valid segment / count
+        factor, as RouteMotionValidator's default) and checks the samples with the
+        SpaceInformation's state validity checker. Before it reports a solution, the path is
+        checked as OMPL sees it: PathGeometric::check() with the SpaceInformation's validity checker
+        and motion validator. A route that fails it (an environment that disagrees with the
+        SpaceInformation, or a bend the steering reproduces with another radius) is reported as
+        ABORT with an error message, never as an exact solution.
+
+        Threads. Unless told that the checker is thread safe (setCheckerThreadSafe(true), parameter
+        checker_thread_safe), GridRouter calls the validity checker or the environment's functions
+        from one thread, the one that calls solve(). Thread safe, the R³ sweep computes its two
+        fields on RoutingSettings::threads threads (2 by default); the result is the same either
+        way. makeWorldEnvironment's functions and WorldValidityChecker are thread safe.
 
         The routing parameters are declared OMPL parameters, each mapped onto a RoutingSettings
         field: grid_spacing, direction_resolution, strategy (by name: dijkstra, bidijkstra,
         astar-euclid, astar-sweep, bi-astar — OMPL's enum convention, a string parameter whose range
         lists the names), sweep, lazy_edge_tests, weight_length, weight_clearance, weight_segments,
-        exclusion_start, exclusion_step; progress properties "best cost REAL" and
-        "expansions INTEGER". */
+        exclusion_start, exclusion_step; and checker_thread_safe. Progress properties:
+        "best cost REAL" (the route's Eq. 12 cost from the moment the router has it, +inf before)
+        and "expansions INTEGER". */
     class GridRouter : public ompl::base::Planner
     {
     public:
         /** \brief A planner testing segments with \e environment, searching with \e settings, for a
-            component of radius \e tubeRadius [mm].
+            component of radius \e tubeRadius [mm] (the cross-section of the clearance term).
             \throws InvalidArgument if the space is not a RouteStateSpace, the settings are invalid
-            (RoutingSettingError) or the radius is not finite and > 0. */
-        GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingEnvironment environment, RoutingSettings settings,
-                   double tubeRadius);
+            (RoutingSettingError), the radius is not finite and > 0 or the environment has no
+            isSegmentFree. */
+        GridRouter(const ompl::base::SpaceInformationPtr &si, const RoutingEnvironment &environment,
+                   RoutingSettings settings, double tubeRadius);
 
-        /** \brief A planner testing segments with the SpaceInformation's state validity checker. */
-        GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingSettings settings, double tubeRadius);
+        /** \brief A planner testing segments with the SpaceInformation's state validity checker (see
+            the class comment), searching with \e settings. The tube radius only enters the clearance
+            term, which needs an environment with a clearance field: with the validity checker the
+            clearance weight must be 0. \throws InvalidArgument as above. */
+        explicit GridRouter(const ompl::base::SpaceInformationPtr &si, RoutingSettings settings = RoutingSettings(),
+                            double tubeRadius = 1.0);
 
         ~GridRouter() override;
 
@@ -86,6 +105,10 @@ namespace flexroute
             \throws InvalidArgument naming the known strategies when \e name is none of them. */
         void setStrategyName(const std::string &name);
         std::string getStrategyName() const { return toString(settings_.strategy); }
+        /** \brief Declares the validity checker (or the environment's functions) safe to call from
+            several threads at once; false (the default): GridRouter calls them from one thread. */
+        void setCheckerThreadSafe(bool threadSafe) { checkerThreadSafe_ = threadSafe; }
+        bool getCheckerThreadSafe() const { return checkerThreadSafe_; }
         /** \brief Exclusion by the R³ sweep (Eq. 13) on or off. */
         void setSweep(bool on) { settings_.sweep = on; }
         bool getSweep() const { return settings_.sweep; }
@@ -116,13 +139,18 @@ namespace flexroute
         const RouterResult &lastResult() const { return result_; }
 
     private:
-        void declareParameters();
-        RoutingEnvironment environmentFromValidityChecker() const;
-        void freeMemory();
+        struct Environment;
 
-        RoutingEnvironment environment_;
-        bool ownEnvironment_{false};
+        GridRouter(const ompl::base::SpaceInformationPtr &si, std::unique_ptr<Environment> environment,
+                   RoutingSettings settings, double tubeRadius);
+        void declareParameters();
+        void freeMemory();
+        /** Stores the router's route as the solution path when PathGeometric::check() accepts it. */
+        bool addCheckedSolution();
+
+        std::unique_ptr<Environment> environment_;
         RoutingSettings settings_;
+        bool checkerThreadSafe_{false};
         double tubeRadius_;
         RouterResult result_;
         std::vector<ompl::base::State *> exploredStates_;
