@@ -16,6 +16,7 @@
 #include <ompl/geometric/planners/rrt/RRTstar.h>
 
 #include "flexroute/planners/GridRouter.h"
+#include "flexroute/planners/RoutingObjective.h"
 #include "flexroute/planners/WorldEnvironment.h"
 
 #include "flexroute/common/Errors.h"
@@ -73,23 +74,36 @@ namespace flexroute
                 throw InvalidArgument("planner " + planner + " takes no option '" + options.front() + "'");
         }
 
+        const RouteStateSpace &routeSpaceOf(const ompl::base::SpaceInformationPtr &si)
+        {
+            if (!si)
+                throw InvalidArgument("PlannerRegistry: the space information is null");
+            const auto *space = dynamic_cast<const RouteStateSpace *>(si->getStateSpace().get());
+            if (space == nullptr)
+                throw InvalidArgument("PlannerRegistry: state space '" + si->getStateSpace()->getName() +
+                                      "' is not a flexroute::RouteStateSpace");
+            return *space;
+        }
+
         template <typename PlannerT>
         PlannerRegistry::Factory samplingPlanner(const std::string &name, bool hasRange, bool hasGoalBias)
         {
-            return [name, hasRange, hasGoalBias](const RoutingProblem &problem, const std::vector<std::string> &options) {
+            return [name, hasRange, hasGoalBias](const ompl::base::SpaceInformationPtr &si, const RoutingProblem *,
+                                                 const std::vector<std::string> &options) {
                 rejectOptions(options, name);
-                auto planner = std::make_shared<PlannerT>(problem.setup->getSpaceInformation());
+                auto planner = std::make_shared<PlannerT>(si);
                 if (hasRange)
-                    planner->params().setParam("range", std::to_string(PlannerRegistry::defaultRange(problem)));
+                    planner->params().setParam("range", std::to_string(PlannerRegistry::defaultRange(routeSpaceOf(si))));
                 if (hasGoalBias)
                     planner->params().setParam("goal_bias", std::to_string(PlannerRegistry::kGoalBias));
                 return ompl::base::PlannerPtr(planner);
             };
         }
 
-        ompl::base::PlannerPtr gridRouter(const RoutingProblem &problem, const std::vector<std::string> &options)
+        ompl::base::PlannerPtr gridRouter(const ompl::base::SpaceInformationPtr &si, const RoutingProblem *problem,
+                                          const std::vector<std::string> &options)
         {
-            RoutingSettings settings = problem.scenario.routing;
+            RoutingSettings settings = problem ? problem->scenario.routing : RoutingSettings();
             settings.timeLimit = 3600.0;  // the termination condition of the run decides
             if (options.size() > 1)
                 throw InvalidArgument("flexroute::GridRouter takes one strategy option, got " +
@@ -101,29 +115,113 @@ namespace flexroute
                     throw InvalidArgument("flexroute::GridRouter: unknown strategy '" + options.front() + "'");
                 settings.strategy = *strategy;
             }
-            return std::make_shared<GridRouter>(problem.setup->getSpaceInformation(),
-                                                makeWorldEnvironment(problem.world, problem.scenario.component),
-                                                settings, problem.scenario.component.radius);
+            if (!problem)
+                return std::make_shared<GridRouter>(si, settings);
+            auto planner = std::make_shared<GridRouter>(si, makeWorldEnvironment(problem->world, problem->scenario.component),
+                                                        settings, problem->scenario.component.radius);
+            planner->setCheckerThreadSafe(true);  // the World's queries are
+            return planner;
         }
 
-        /** LazyPRM* of OMPL 1.5.2 throws ompl::Exception ("Could not find solution path") out of solve()
-            when its lazily checked candidate paths all fail. Benchmark's run thread then ends in
-            std::terminate (its progress thread is still joinable), killing the whole benchmark; a
-            failed search is reported as an aborted run instead. */
-        class LazyPRMstarWithoutThrow : public ompl::geometric::LazyPRMstar
+        /** An informed planner (informed RRT*, BIT*) on a problem without an optimization objective.
+            Like RRT*, OMPL's planners then set the problem's objective to path length, whose informed
+            sampler (PathLengthDirectInfSampler) throws for any space but RealVector, SE(2) and SE(3).
+            This one sets the same cost — route length: RoutingObjective with w_L = 1 and no other
+            term, whose motion cost is the steered route's length, as si->distance() — with its
+            admissible chord heuristic and a RejectionInfSampler. A problem's own objective is kept. */
+        template <typename PlannerT>
+        class WithRouteLengthObjective : public PlannerT
         {
         public:
-            using ompl::geometric::LazyPRMstar::LazyPRMstar;
+            using PlannerT::PlannerT;
+
+            void setup() override
+            {
+                const ompl::base::ProblemDefinitionPtr &pdef = this->getProblemDefinition();
+                if (pdef && !pdef->hasOptimizationObjective())
+                    pdef->setOptimizationObjective(std::make_shared<RoutingObjective>(
+                        this->getSpaceInformation(), RoutingCost(RoutingWeights{}, 1.0, 1.0, ClearanceCost())));
+                PlannerT::setup();
+            }
+        };
+
+        /** A solve() that never reports an exact solution PathGeometric::check() rejects: such a
+            solution is removed from the problem definition and the run reported as ABORT. */
+        template <typename PlannerT>
+        class CheckedSolution : public PlannerT
+        {
+        public:
+            using PlannerT::PlannerT;
+
+            ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override
+            {
+                const ompl::base::PlannerStatus status = PlannerT::solve(ptc);
+                const ompl::base::ProblemDefinitionPtr &pdef = this->getProblemDefinition();
+                if (status != ompl::base::PlannerStatus::EXACT_SOLUTION || !pdef->hasExactSolution() ||
+                    pdef->getSolutionPath()->check())
+                    return status;
+                OMPL_ERROR("%s: the roadmap's path fails PathGeometric::check() (an edge traversed against "
+                           "the direction it was checked in); no solution reported",
+                           this->getName().c_str());
+                pdef->clearSolutionPaths();
+                return ompl::base::PlannerStatus::ABORT;
+            }
+        };
+
+        /** PRM and PRM* on RouteStateSpace. PRM's roadmap is undirected: an edge checked from a to b
+            is also traversed from b to a, but the space steers b -> a along another route, which can
+            be unconnected, break the rules or collide (PathGeometric::check() then rejects PRM's
+            exact solution). The connection filter admits only pairs whose motions both ways have
+            finite cost and are valid, so every roadmap path is valid in either direction. */
+        template <typename PlannerT>
+        class BidirectionalPRM : public CheckedSolution<PlannerT>
+        {
+        public:
+            explicit BidirectionalPRM(const ompl::base::SpaceInformationPtr &si) : CheckedSolution<PlannerT>(si)
+            {
+                this->setConnectionFilter([this](const ompl::geometric::PRM::Vertex &a,
+                                                 const ompl::geometric::PRM::Vertex &b) {
+                    const ompl::base::State *sa = this->stateProperty_[a];
+                    const ompl::base::State *sb = this->stateProperty_[b];
+                    return this->opt_->isFinite(this->opt_->motionCost(sa, sb)) &&
+                           this->opt_->isFinite(this->opt_->motionCost(sb, sa)) && this->si_->checkMotion(sa, sb) &&
+                           this->si_->checkMotion(sb, sa);
+                });
+            }
+        };
+
+        /** LazyPRM* on RouteStateSpace. OMPL 1.5.2's LazyPRM joins every new milestone to its k nearest
+            neighbours with an edge whatever the edge's cost, and unites their connected components.
+            Between poses that Steering cannot connect the objective's motion cost is +inf, and the
+            A* search over the roadmap never relaxes an infinite edge: the start and the goal then
+            share a component without a finite path between them, constructSolution() finds none and
+            throws ompl::Exception("Could not find solution path") out of solve() — on open-box within
+            milliseconds, and inside Benchmark the exception ends in std::terminate. The connection
+            filter therefore admits only pairs of finite motion cost (in the direction LazyPRM
+            connects them); the roadmap's components then mean finite paths, as LazyPRM assumes.
+            The roadmap is undirected and an edge's lazy check is kept for both directions, so the
+            solution is checked as a whole (CheckedSolution). (Requiring finite cost both ways
+            leaves too few edges: no solution on open-box in 30 s.) (A thrown exception would still
+            end in an aborted run, not a dead benchmark.) */
+        class SteerableLazyPRMstar : public CheckedSolution<ompl::geometric::LazyPRMstar>
+        {
+        public:
+            explicit SteerableLazyPRMstar(const ompl::base::SpaceInformationPtr &si) : CheckedSolution<ompl::geometric::LazyPRMstar>(si)
+            {
+                setConnectionFilter([this](const Vertex &a, const Vertex &b) {
+                    return opt_->isFinite(opt_->motionCost(stateProperty_[a], stateProperty_[b]));
+                });
+            }
 
             ompl::base::PlannerStatus solve(const ompl::base::PlannerTerminationCondition &ptc) override
             {
                 try
                 {
-                    return ompl::geometric::LazyPRMstar::solve(ptc);
+                    return CheckedSolution<ompl::geometric::LazyPRMstar>::solve(ptc);
                 }
                 catch (const ompl::Exception &error)
                 {
-                    OMPL_WARN("%s: %s", getName().c_str(), error.what());
+                    OMPL_ERROR("%s: %s", getName().c_str(), error.what());
                     return ompl::base::PlannerStatus::ABORT;
                 }
             }
@@ -137,11 +235,11 @@ namespace flexroute
         registry.add("RRTConnect", samplingPlanner<og::RRTConnect>("RRTConnect", true, false));
         registry.add("RRT", samplingPlanner<og::RRT>("RRT", true, true));
         registry.add("RRTstar", samplingPlanner<og::RRTstar>("RRTstar", true, true));
-        registry.add("InformedRRTstar", samplingPlanner<og::InformedRRTstar>("InformedRRTstar", true, true));
-        registry.add("PRM", samplingPlanner<og::PRM>("PRM", false, false));
-        registry.add("PRMstar", samplingPlanner<og::PRMstar>("PRMstar", false, false));
-        registry.add("LazyPRMstar", samplingPlanner<LazyPRMstarWithoutThrow>("LazyPRMstar", false, false));
-        registry.add("BITstar", samplingPlanner<og::BITstar>("BITstar", false, false));
+        registry.add("InformedRRTstar", samplingPlanner<WithRouteLengthObjective<og::InformedRRTstar>>("InformedRRTstar", true, true));
+        registry.add("PRM", samplingPlanner<BidirectionalPRM<og::PRM>>("PRM", false, false));
+        registry.add("PRMstar", samplingPlanner<BidirectionalPRM<og::PRMstar>>("PRMstar", false, false));
+        registry.add("LazyPRMstar", samplingPlanner<SteerableLazyPRMstar>("LazyPRMstar", false, false));
+        registry.add("BITstar", samplingPlanner<WithRouteLengthObjective<og::BITstar>>("BITstar", false, false));
         registry.add("KPIECE1", samplingPlanner<og::KPIECE1>("KPIECE1", true, true));
         registry.add("flexroute::GridRouter", gridRouter);
         return registry;
@@ -173,13 +271,29 @@ namespace flexroute
     }
 
     ompl::base::PlannerPtr PlannerRegistry::allocate(const std::string &specification,
+                                                     const ompl::base::SpaceInformationPtr &si) const
+    {
+        return allocate(specification, si, nullptr);
+    }
+
+    ompl::base::PlannerPtr PlannerRegistry::allocate(const std::string &specification,
                                                      const RoutingProblem &problem) const
+    {
+        if (!problem.setup)
+            throw InvalidArgument("planner specification '" + specification + "': the routing problem has no setup");
+        return allocate(specification, problem.setup->getSpaceInformation(), &problem);
+    }
+
+    ompl::base::PlannerPtr PlannerRegistry::allocate(const std::string &specification,
+                                                     const ompl::base::SpaceInformationPtr &si,
+                                                     const RoutingProblem *problem) const
     {
         const ParsedSpecification parsed = parse(specification);
         const auto factory = factories_.find(parsed.name);
         if (factory == factories_.end())
             throw InvalidArgument("unknown planner '" + parsed.name + "' in specification '" + specification + "'");
-        ompl::base::PlannerPtr planner = factory->second(problem, parsed.options);
+        routeSpaceOf(si);
+        ompl::base::PlannerPtr planner = factory->second(si, problem, parsed.options);
         for (const auto &parameter : parsed.parameters)
             if (!planner->params().setParam(parameter.first, parameter.second))
                 throw InvalidArgument("planner specification '" + specification + "': parameter '" +
@@ -188,13 +302,15 @@ namespace flexroute
         return planner;
     }
 
-    double PlannerRegistry::defaultRange(const RoutingProblem &problem)
+    double PlannerRegistry::defaultRange(const RouteStateSpace &space)
     {
-        const Bounds &bounds = problem.world->bounds();
-        const ManufacturingRules &rules = problem.space->rules();
+        const ompl::base::RealVectorBounds &bounds = space.getBounds();
+        const ManufacturingRules &rules = space.rules();
         const double largestRadius =
             rules.bendRadii().empty() ? rules.minBendRadius() : rules.bendRadii().back();
-        return std::max(0.2 * (bounds.max - bounds.min).norm(),
-                        4.0 * largestRadius + 2.0 * rules.minStraightLength());
+        const double diagonal = Eigen::Vector3d(bounds.high[0] - bounds.low[0], bounds.high[1] - bounds.low[1],
+                                                bounds.high[2] - bounds.low[2])
+                                    .norm();
+        return std::max(0.2 * diagonal, 4.0 * largestRadius + 2.0 * rules.minStraightLength());
     }
 }  // namespace flexroute
