@@ -154,9 +154,7 @@ namespace flexroute
             throw InvalidArgument("engineer outputs: the route result has no nominal route (status " +
                                   std::string(toString(result.status)) + ")");
         const std::vector<SampledConfiguration> configurations = component.configurations();
-        std::vector<TubeMesh> tubes;
-        for (const SampledConfiguration &configuration : configurations)
-            tubes.push_back(makeTubeMesh(configuration, scenario.component.radius));
+        const std::vector<TubeMesh> tubes = makeComponentTubes(configurations, scenario.component.radius);
         const VerificationReport verification = verifyRoute(scenario, world, result);
         std::vector<std::pair<std::string, std::string>> files;
         files.emplace_back("bends.csv", bendTableCsv(computeBendTable(component.nominal->segments)));

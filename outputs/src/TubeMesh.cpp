@@ -47,13 +47,12 @@ namespace flexroute
             return r;
         }
 
-        void appendCap(TubeMesh &mesh, const Eigen::Vector3d &centre, const Eigen::Vector3d &outward,
-                       const std::vector<Eigen::Vector3d> &ring, float clearance)
+        /** A flat end cap over \e ring: a fan from its first vertex (no centre vertex, so that tubes
+            ending at one port share no vertex), with its own vertices carrying the axial normal. */
+        void appendCap(TubeMesh &mesh, const Eigen::Vector3d &outward, const std::vector<Eigen::Vector3d> &ring,
+                       float clearance)
         {
             const auto base = static_cast<std::uint32_t>(mesh.positions.size());
-            mesh.positions.push_back(centre.cast<float>());
-            mesh.normals.push_back(outward.cast<float>());
-            mesh.clearance.push_back(clearance);
             for (const Eigen::Vector3d &p : ring)
             {
                 mesh.positions.push_back(p.cast<float>());
@@ -61,16 +60,13 @@ namespace flexroute
                 mesh.clearance.push_back(clearance);
             }
             const auto sides = static_cast<std::uint32_t>(ring.size());
-            for (std::uint32_t k = 0; k < sides; ++k)
-            {
-                const std::uint32_t a = base + 1 + k, b = base + 1 + (k + 1) % sides;
-                // Ring order is counter-clockwise about the tangent: keep it for the end cap, flip it for the start cap.
-                const Eigen::Vector3d n = (ring[(k + 1) % sides] - centre).cross(ring[k] - centre);
-                if (n.dot(outward) > 0.0)
-                    mesh.triangles.push_back({base, b, a});
+            // Ring order is counter-clockwise about the tangent: keep it for the end cap, flip it for the start cap.
+            const bool alongRing = (ring[1] - ring[0]).cross(ring[2] - ring[0]).dot(outward) > 0.0;
+            for (std::uint32_t k = 1; k + 1 < sides; ++k)
+                if (alongRing)
+                    mesh.triangles.push_back({base, base + k, base + k + 1});
                 else
-                    mesh.triangles.push_back({base, a, b});
-            }
+                    mesh.triangles.push_back({base, base + k + 1, base + k});
         }
 
         void appendFloats(std::string &buffer, const float *data, std::size_t count)
@@ -107,7 +103,7 @@ namespace flexroute
                 stops[i][2] + f * (stops[i + 1][2] - stops[i][2])};
     }
 
-    TubeMesh makeTubeMesh(const SampledConfiguration &configuration, double radius, int sides)
+    TubeMesh makeTubeMesh(const SampledConfiguration &configuration, double radius, int sides, double phase)
     {
         const auto &samples = configuration.samples;
         if (samples.size() < 2)
@@ -117,6 +113,8 @@ namespace flexroute
             throw InvalidArgument("tube mesh: radius must be finite and > 0, got " + formatNumber(radius));
         if (sides < 3)
             throw InvalidArgument("tube mesh: sides must be >= 3, got " + std::to_string(sides));
+        if (!std::isfinite(phase))
+            throw InvalidArgument("tube mesh: phase must be finite, got " + formatNumber(phase));
         std::vector<Eigen::Vector3d> x, t;
         for (std::size_t i = 0; i < samples.size(); ++i)
         {
@@ -135,7 +133,7 @@ namespace flexroute
             const auto clearance = static_cast<float>(samples[i].clearance);
             for (int k = 0; k < sides; ++k)
             {
-                const double phi = 2.0 * kPi * k / sides;
+                const double phi = 2.0 * kPi * k / sides + phase;
                 const Eigen::Vector3d radial = std::cos(phi) * r[i] + std::sin(phi) * b;
                 const Eigen::Vector3d p = x[i] + radius * radial;
                 mesh.positions.push_back(p.cast<float>());
@@ -154,9 +152,20 @@ namespace flexroute
                 mesh.triangles.push_back({a, b, d});
                 mesh.triangles.push_back({a, d, c});
             }
-        appendCap(mesh, x.front(), -t.front(), firstRing, static_cast<float>(samples.front().clearance));
-        appendCap(mesh, x.back(), t.back(), lastRing, static_cast<float>(samples.back().clearance));
+        appendCap(mesh, -t.front(), firstRing, static_cast<float>(samples.front().clearance));
+        appendCap(mesh, t.back(), lastRing, static_cast<float>(samples.back().clearance));
         return mesh;
+    }
+
+    std::vector<TubeMesh> makeComponentTubes(const std::vector<SampledConfiguration> &configurations, double radius,
+                                             int sides)
+    {
+        std::vector<TubeMesh> tubes;
+        const double step = 2.0 * kPi / sides;
+        for (std::size_t i = 0; i < configurations.size(); ++i)
+            tubes.push_back(makeTubeMesh(configurations[i], radius, sides,
+                                         step * static_cast<double>(i) / static_cast<double>(configurations.size())));
+        return tubes;
     }
 
     std::string stlBinary(const std::vector<TubeMesh> &meshes)

@@ -2,12 +2,18 @@
 // exact centre-line geometry.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <array>
 #include <cstring>
+#include <functional>
+#include <map>
+#include <set>
 #include <sstream>
 
 #include <nlohmann/json.hpp>
 
 #include "result/ResultTestSupport.h"
+#include "flexroute/common/Constants.h"
 #include "flexroute/common/Errors.h"
 #include "flexroute/result/SampledConfiguration.h"
 #include "flexroute/outputs/PlotWriters.h"
@@ -47,21 +53,97 @@ namespace
         return v;
     }
 
-    /** Every vertex lies at the tube radius from the exact centre-line, except the two cap centres. */
+    /** Every vertex lies at the tube radius from the exact centre-line (the caps are fans over the end rings). */
     void expectOnTube(const std::vector<Eigen::Vector3d> &vertices, const Route &route, double radius)
     {
-        int centres = 0;
         for (const Eigen::Vector3d &v : vertices)
+            ASSERT_NEAR(test::distanceToRoute(v, route), radius, 2e-4) << v.transpose();  // float coordinates of ~100 mm
+    }
+
+    /** The triangles of a binary STL with their corners merged by exact coordinates (as VTK's reader
+        merges them): vertex ids per triangle. */
+    std::vector<std::array<std::size_t, 3>> stlTrianglesByVertex(const std::string &stl)
+    {
+        std::map<std::array<float, 3>, std::size_t> ids;
+        std::vector<std::array<std::size_t, 3>> triangles;
+        const std::uint32_t count = u32(stl, 80);
+        for (std::uint32_t t = 0; t < count; ++t)
         {
-            const double d = test::distanceToRoute(v, route);
-            if (d < 1e-3)
+            std::array<std::size_t, 3> triangle{};
+            for (int c = 0; c < 3; ++c)
             {
-                ++centres;
-                continue;
+                const std::size_t at = 84 + 50 * t + 12 + 12 * c;
+                const std::array<float, 3> corner{f32(stl, at), f32(stl, at + 4), f32(stl, at + 8)};
+                triangle[c] = ids.emplace(corner, ids.size()).first->second;
             }
-            ASSERT_NEAR(d, radius, 2e-4) << v.transpose();  // float coordinates of ~100 mm
+            triangles.push_back(triangle);
         }
-        EXPECT_GT(centres, 0);
+        return triangles;
+    }
+
+    /** One solid of a triangle soup: its triangles and how its edges are used. */
+    struct StlSolid
+    {
+        std::size_t vertices{0};
+        std::size_t triangles{0};
+        std::size_t edges{0};
+        std::size_t edgesNotUsedTwice{0};  ///< undirected edges used by != 2 triangles
+        std::size_t directedEdgesTwice{0};  ///< directed edges used twice (inconsistent orientation)
+    };
+
+    /** The connected components of \e triangles (through shared vertices) as solids. */
+    std::vector<StlSolid> solidsOf(const std::vector<std::array<std::size_t, 3>> &triangles)
+    {
+        std::size_t vertexCount = 0;
+        for (const auto &t : triangles)
+            vertexCount = std::max({vertexCount, t[0] + 1, t[1] + 1, t[2] + 1});
+        std::vector<std::size_t> parent(vertexCount);
+        for (std::size_t v = 0; v < vertexCount; ++v)
+            parent[v] = v;
+        const std::function<std::size_t(std::size_t)> root = [&](std::size_t v) {
+            return parent[v] == v ? v : parent[v] = root(parent[v]);
+        };
+        for (const auto &t : triangles)
+            for (int c = 1; c < 3; ++c)
+                parent[root(t[c])] = root(t[0]);
+        std::map<std::size_t, StlSolid> solids;
+        std::map<std::size_t, std::map<std::pair<std::size_t, std::size_t>, int>> undirected, directed;
+        std::map<std::size_t, std::set<std::size_t>> vertices;
+        for (const auto &t : triangles)
+        {
+            const std::size_t id = root(t[0]);
+            ++solids[id].triangles;
+            for (int c = 0; c < 3; ++c)
+            {
+                const std::size_t a = t[c], b = t[(c + 1) % 3];
+                vertices[id].insert(a);
+                ++directed[id][{a, b}];
+                ++undirected[id][{std::min(a, b), std::max(a, b)}];
+            }
+        }
+        std::vector<StlSolid> result;
+        for (auto &[id, solid] : solids)
+        {
+            solid.vertices = vertices[id].size();
+            solid.edges = undirected[id].size();
+            for (const auto &[edge, uses] : undirected[id])
+                solid.edgesNotUsedTwice += uses == 2 ? 0 : 1;
+            for (const auto &[edge, uses] : directed[id])
+                solid.directedEdgesTwice += uses > 1 ? 1 : 0;
+            result.push_back(solid);
+        }
+        return result;
+    }
+
+    /** A refined copy of \e nominal that sags between the ports it shares with it. */
+    SampledConfiguration saggingCopy(const SampledConfiguration &nominal)
+    {
+        SampledConfiguration refined = nominal;
+        refined.name = "refined";
+        const double length = nominal.samples.back().s;
+        for (ConfigurationSample &sample : refined.samples)
+            sample.position.z() -= 3.0 * std::sin(kPi * sample.s / length);
+        return refined;
     }
 }  // namespace
 
@@ -71,7 +153,7 @@ TEST(TubeMesh, BinaryStlParsesBackWithVerticesOnTheTube)
     const SampledConfiguration nominal = configurationOf(route, "nominal");
     const TubeMesh tube = makeTubeMesh(nominal, 2.0, 12);
     const std::size_t rings = nominal.samples.size();
-    EXPECT_EQ(tube.triangles.size(), 2 * 12 * (rings - 1) + 2 * 12);  // sides + two caps
+    EXPECT_EQ(tube.triangles.size(), 2 * 12 * (rings - 1) + 2 * (12 - 2));  // sides + two fan caps
     const std::string stl = stlBinary({tube});
     ASSERT_GE(stl.size(), 84u);
     const std::uint32_t count = u32(stl, 80);
@@ -99,6 +181,31 @@ TEST(TubeMesh, BinaryStlParsesBackWithVerticesOnTheTube)
     }
     EXPECT_EQ(outward, static_cast<int>(count));
     expectOnTube(vertices, route, 2.0);
+}
+
+TEST(TubeMesh, ComponentStlHoldsEachTubeAsAClosedManifoldSolid)
+{
+    // Nominal and refined share their port poses. Merged by coordinates, as VTK reads an STL, each
+    // tube must be its own connected solid, every edge used by exactly two triangles in opposite
+    // directions, and of a sphere's topology (V - E + F = 2).
+    const Route route = test::threeBendRoute();
+    const SampledConfiguration nominal = configurationOf(route, "nominal");
+    const std::vector<SampledConfiguration> configurations{nominal, saggingCopy(nominal)};
+    const std::vector<StlSolid> solids = solidsOf(stlTrianglesByVertex(stlBinary(makeComponentTubes(configurations, 2.0))));
+    ASSERT_EQ(solids.size(), 2u);
+    for (const StlSolid &solid : solids)
+    {
+        EXPECT_EQ(solid.edgesNotUsedTwice, 0u);
+        EXPECT_EQ(solid.directedEdgesTwice, 0u);
+        EXPECT_EQ(static_cast<long>(solid.vertices) - static_cast<long>(solid.edges) + static_cast<long>(solid.triangles), 2);
+    }
+    // Without the phase the two tubes fuse at the start port, where both frames start alike: the 16
+    // ring edges and the 13 fan diagonals of the cap are used four times. (At the far port the rings
+    // differ: the rotation-minimising frames were transported along different curves.)
+    const std::vector<TubeMesh> fused{makeTubeMesh(configurations[0], 2.0), makeTubeMesh(configurations[1], 2.0)};
+    const std::vector<StlSolid> one = solidsOf(stlTrianglesByVertex(stlBinary(fused)));
+    ASSERT_EQ(one.size(), 1u);
+    EXPECT_EQ(one[0].edgesNotUsedTwice, 16u + 13u);
 }
 
 TEST(TubeMesh, RotationMinimisingFramesDoNotTwistOnStraights)

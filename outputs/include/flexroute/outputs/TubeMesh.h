@@ -25,13 +25,25 @@ namespace flexroute
 
     /** \brief The tube of \e radius around the sampled centre-line: one ring of \e sides vertices per
         sample, oriented by rotation-minimising frames (double reflection, Wang et al. 2008) so the
-        tube does not twist, and flat end caps (separate vertices with axial normals).
+        tube does not twist, the ring's first vertex \e phase [rad] about the tangent from the
+        frame's reference direction, and flat end caps (fans over the end rings with separate
+        vertices carrying axial normals). The tube is a closed, consistently oriented manifold once
+        coincident vertices are merged: every edge is used by exactly two triangles.
         \throws InvalidArgument if fewer than two samples, a tangent is zero or not finite, radius is
-        not finite and > 0, or sides < 3. */
-    TubeMesh makeTubeMesh(const SampledConfiguration &configuration, double radius, int sides = 16);
+        not finite and > 0, sides < 3 or phase is not finite. */
+    TubeMesh makeTubeMesh(const SampledConfiguration &configuration, double radius, int sides = 16,
+                          double phase = 0.0);
+
+    /** \brief The tubes of a component's configurations (nominal, refined, ...), configuration i with
+        phase i/n of a facet step: the configurations share their port poses, and tubes with equal
+        rings there would share vertices and edges (non-manifold where a reader merges coincident
+        vertices, as VTK does). So each tube stays a separate closed, manifold solid in one file.
+        \throws InvalidArgument as makeTubeMesh. */
+    std::vector<TubeMesh> makeComponentTubes(const std::vector<SampledConfiguration> &configurations, double radius,
+                                             int sides = 16);
 
     /** \brief A binary STL of all \e meshes (80-byte header, triangle count, 50 bytes per facet
-        with its face normal). \throws InvalidArgument if the meshes hold more than 2^32 − 1 triangles. */
+        with its face normal); each mesh is one connected solid of the file. \throws InvalidArgument if the meshes hold more than 2^32 − 1 triangles. */
     std::string stlBinary(const std::vector<TubeMesh> &meshes);
 
     /** \brief A glTF 2.0 binary (.glb) with one mesh and one node per TubeMesh (named after it),
