@@ -16,19 +16,31 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(FLEXROUTE_WERROR "Treat compiler warnings as errors (CI turns this on)" OFF)
 option(FLEXROUTE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(FLEXROUTE_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(FLEXROUTE_BUILD_TOOLS "Build the programs (flexroute, flexroute-bench); they need every room" ON)
+option(BUILD_SHARED_LIBS "Build the rooms as shared libraries (default: static)" OFF)
+# The rooms, lower before higher: each one target flexroute::<room> with its headers under
+# <room>/include/flexroute/<room>/ (docs/architecture.md draws who may link whom). A subset (with the
+# rooms it links) builds and installs only those, and finds only their dependencies, e.g.
+# -DFLEXROUTE_ROOMS=common,geometry,statespace -DFLEXROUTE_BUILD_TESTS=OFF -DFLEXROUTE_BUILD_TOOLS=OFF
+# (commas or semicolons).
+set(FLEXROUTE_ALL_ROOMS common geometry statespace scenarios planners rod optimizers refinement loop result outputs
+    scenes benchmark)
+set(FLEXROUTE_ROOMS "${FLEXROUTE_ALL_ROOMS}" CACHE STRING "The rooms to build (default: all)")
+string(REPLACE "," ";" FLEXROUTE_ROOMS "${FLEXROUTE_ROOMS}")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
 include(FlexrouteDependencies)
 include(FlexrouteTarget)
 include(FlexrouteSanitizers)
 
-# The rooms, lower before higher: each one target flexroute::<room> with its headers under
-# <room>/include/flexroute/<room>/ (docs/architecture.md draws who may link whom).
-foreach(room common geometry statespace scenarios planners rod optimizers refinement loop result outputs scenes
-        benchmark)
-  add_subdirectory(${room})
+foreach(room ${FLEXROUTE_ALL_ROOMS})
+  if(room IN_LIST FLEXROUTE_ROOMS)
+    add_subdirectory(${room})
+  endif()
 endforeach()
-add_subdirectory(tools)
+if(FLEXROUTE_BUILD_TOOLS)
+  add_subdirectory(tools)
+endif()
 
 if(FLEXROUTE_BUILD_TESTS)
   enable_testing()

@@ -1,7 +1,8 @@
 #!/usr/bin/python3
-"""Runs a short flexroute-bench on a small scenario with every registered planner and checks that
-every run finished, the log converted to a database with one row per run, and the summary lists
-every planner. usage: check_bench.py FLEXROUTE_BENCH SCENARIO OUTDIR"""
+"""Runs a short `flexroute bench` on a small scenario with every registered planner and checks that
+every run finished, the log converted to a database with one row per run, the summary lists every
+planner, and every GridRouter run left a finite "best cost" progress sample (Planner Arena's cost
+curve). usage: check_bench.py FLEXROUTE SCENARIO OUTDIR"""
 import csv
 import os
 import shutil
@@ -17,7 +18,13 @@ RUNS = 2
 
 exe, scenario, out = sys.argv[1:4]
 shutil.rmtree(out, ignore_errors=True)
-subprocess.run([exe, scenario, '-o', out, '--runs', str(RUNS), '--time-limit', '2', '--seed', '3',
+# A bad planner specification is invalid input, reported before anything is written.
+bad = subprocess.run([exe, 'bench', scenario, '-o', out, '--planners', 'RRTConnect,NoSuchPlanner[x=1]'],
+                     capture_output=True, text=True)
+if bad.returncode != 2 or 'NoSuchPlanner' not in bad.stderr or os.path.exists(out):
+    print('bad planner: exit %d, stderr %r, output written: %s' % (bad.returncode, bad.stderr, os.path.exists(out)))
+    sys.exit(1)
+subprocess.run([exe, 'bench', scenario, '-o', out, '--runs', str(RUNS), '--time-limit', '2', '--seed', '3',
                 '--planners', ','.join(PLANNERS)], check=True)
 conn = sqlite3.connect(os.path.join(out, 'results.db'))
 rows = conn.execute('SELECT plannerConfigs.name, COUNT(*) FROM runs JOIN plannerConfigs '
@@ -49,6 +56,19 @@ for logged, needed in ((LOGGED['flexroute::GridRouter'], RUNS), (LOGGED['flexrou
                           'WHERE plannerConfigs.name = ? AND solution_cost IS NOT NULL', (logged,)).fetchone()[0]
     if solved < needed:
         failures.append('%s solved %d of %d runs, expected at least %d' % (logged, solved, RUNS, needed))
+# Each run's progress ends with the sample taken when solve() returned: a GridRouter run, which ends
+# with its route, has a finite best cost there even when it took less than one sampling period.
+for logged in (LOGGED['flexroute::GridRouter'], LOGGED['flexroute::GridRouter[dijkstra]']):
+    rows = conn.execute('SELECT runs.id, MAX(CASE WHEN typeof(progress.best_cost) = \'real\' AND '
+                        'progress.best_cost < 1e300 THEN 1 ELSE 0 END), runs.solution_cost FROM runs '
+                        'JOIN plannerConfigs ON runs.plannerid = plannerConfigs.id '
+                        'JOIN progress ON progress.runid = runs.id WHERE plannerConfigs.name = ? GROUP BY runs.id',
+                        (logged,)).fetchall()
+    if len(rows) != RUNS:
+        failures.append('%s: progress data for %d of %d runs' % (logged, len(rows), RUNS))
+    for run, finite, cost in rows:
+        if cost is not None and not finite:
+            failures.append('%s run %d: solved, but no finite best cost in its progress' % (logged, run))
 if failures:
     print('\n'.join(failures))
     sys.exit(1)

@@ -20,6 +20,7 @@ namespace flexroute::cli
     int runRoute(const std::vector<std::string> &args);
     int runVerify(const std::vector<std::string> &args);
     int runMakeScene(const std::vector<std::string> &args);
+    int runBench(const std::vector<std::string> &args);
 }  // namespace flexroute::cli
 
 #endif

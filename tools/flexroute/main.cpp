@@ -25,6 +25,8 @@ namespace
          &flexroute::cli::runVerify},
         {"make-scene", "generate a procedural scene (engine-bay) with a seed: STL and scenario file",
          &flexroute::cli::runMakeScene},
+        {"bench", "OMPL's planner benchmark on scenarios: logs, results.db (Planner Arena), summary and plots",
+         &flexroute::cli::runBench},
     };
 
     void printUsage(std::FILE *out)
