@@ -25,7 +25,11 @@ option(BUILD_SHARED_LIBS "Build the rooms as shared libraries (default: static)"
 # (commas or semicolons).
 set(FLEXROUTE_ALL_ROOMS common geometry statespace materials scenarios planners rod optimizers refinement loop result outputs
     scenes benchmark)
-set(FLEXROUTE_ROOMS "${FLEXROUTE_ALL_ROOMS}" CACHE STRING "The rooms to build (default: all)")
+# Empty (the default) means all, so that an existing build tree picks up a new room.
+set(FLEXROUTE_ROOMS "" CACHE STRING "The rooms to build (empty: all)")
+if(FLEXROUTE_ROOMS STREQUAL "")
+  set(FLEXROUTE_ROOMS ${FLEXROUTE_ALL_ROOMS})
+endif()
 string(REPLACE "," ";" FLEXROUTE_ROOMS "${FLEXROUTE_ROOMS}")
 
 list(APPEND CMAKE_MODULE_PATH ${CMAKE_CURRENT_SOURCE_DIR}/cmake)
