@@ -28,6 +28,9 @@ function(flexroute_library name)
     $<INSTALL_INTERFACE:include>)
   target_link_libraries(flexroute_${name} PUBLIC ${ARG_PUBLIC_DEPS} PRIVATE ${ARG_PRIVATE_DEPS})
   flexroute_compile_options(flexroute_${name})
+  # Installed shared rooms find the rooms they link beside them (a consumer's RUNPATH does not reach
+  # a library's own dependencies), wherever the tree is moved.
+  set_target_properties(flexroute_${name} PROPERTIES INSTALL_RPATH "$ORIGIN")
   flexroute_install_library(${name} "${ARG_PUBLIC_DEPS}" "${ARG_PRIVATE_DEPS}")
 endfunction()
 
