@@ -261,6 +261,10 @@ namespace flexroute
                 const std::uint32_t version = loadU32(bytes_, 4), length = loadU32(bytes_, 8);
                 if (version != 2)
                     fail("is a GLB of version " + std::to_string(version) + " (only 2 is supported)");
+                if (length < kGlbHeaderBytes + kChunkHeaderBytes)
+                    fail("is a GLB whose header promises " + std::to_string(length) +
+                         " bytes, less than its own header and first chunk header (" +
+                         std::to_string(kGlbHeaderBytes + kChunkHeaderBytes) + ")");
                 if (length > bytes_.size())
                     fail("is a GLB whose header promises " + std::to_string(length) + " bytes, but the file has " +
                          std::to_string(bytes_.size()));
