@@ -1,7 +1,7 @@
 # Programs only: the flexroute command line, the OMPL benchmark program and the Google benchmarks.
 add_executable(flexroute
   flexroute/main.cpp flexroute/Options.cpp flexroute/OutputDirectory.cpp flexroute/Progress.cpp
-  flexroute/RouteCommand.cpp flexroute/ValidateCommand.cpp flexroute/VerifyCommand.cpp
+  flexroute/RouteCommand.cpp flexroute/RoutingChecks.cpp flexroute/ValidateCommand.cpp flexroute/VerifyCommand.cpp
   flexroute/MakeSceneCommand.cpp flexroute/MakeSceneArguments.cpp)
 target_link_libraries(flexroute PRIVATE flexroute::outputs flexroute::scenes Boost::program_options)
 flexroute_compile_options(flexroute)

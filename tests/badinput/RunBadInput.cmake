@@ -2,7 +2,8 @@
 #       [-DTIME_LIMIT=<s>] -P RunBadInput.cmake
 # Runs `flexroute route SCENARIO -o WORK_DIR/out` (TIME_LIMIT s, default 5) in a fresh WORK_DIR and checks the exit
 # status, that the message contains EXPECTED_MESSAGE (stderr for exit 2, stdout + stderr otherwise),
-# that exit 2 leaves no output directory content at all, and that no run leaves a partial file.
+# that exit 2 leaves no output directory content at all, and that no run leaves a partial file; then that
+# `flexroute validate SCENARIO` agrees (exit 2 with the same message, or exit 0).
 foreach(var FLEXROUTE SCENARIO EXPECTED_EXIT EXPECTED_MESSAGE WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "RunBadInput.cmake: -D${var}= is required")
@@ -46,6 +47,22 @@ foreach(file IN LISTS written)
 endforeach()
 if(NOT EXPECTED_EXIT STREQUAL "2" AND status MATCHES "^[01]$" AND NOT EXISTS ${out_dir}/route.json)
   string(APPEND problems "no route.json written for exit ${status}\n")
+endif()
+# `validate` runs every check `route` makes before work starts: it must agree (exit 2 with the same
+# message for invalid input, exit 0 for anything route accepts).
+execute_process(
+  COMMAND ${FLEXROUTE} validate ${SCENARIO} --quiet
+  RESULT_VARIABLE validate_status
+  OUTPUT_VARIABLE validate_out
+  ERROR_VARIABLE validate_err
+  TIMEOUT ${TIME_LIMIT})
+if(EXPECTED_EXIT STREQUAL "2")
+  string(FIND "${validate_err}" "${EXPECTED_MESSAGE}" validate_at)
+  if(NOT validate_status STREQUAL "2" OR validate_at EQUAL -1)
+    string(APPEND problems "validate disagrees with route: exit '${validate_status}' (expected 2 and '${EXPECTED_MESSAGE}'): ${validate_err}\n")
+  endif()
+elseif(NOT validate_status STREQUAL "0")
+  string(APPEND problems "validate disagrees with route: exit '${validate_status}', expected 0: ${validate_err}\n")
 endif()
 if(problems)
   message(FATAL_ERROR "${SCENARIO}:\n${problems}--- stdout:\n${out}--- stderr:\n${err}")

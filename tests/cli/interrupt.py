@@ -247,6 +247,8 @@ def case_bad_options(flexroute, workdir):
              (["--refine-time-limit", "nan"], "--refine-time-limit"),
              # A routing override out of the router's range is named by its option, not the file's key.
              (["--grid-spacing", "0"], "command line: --grid-spacing: must be finite and > 0"),
+             (["--grid-spacing", "nan"], "command line: --grid-spacing: must be finite and > 0, got nan"),
+             (["--grid-spacing", "1e-9"], "command line: --grid-spacing: grid spacing 1e-09 gives"),
              (["--direction-resolution", "17"], "command line: --direction-resolution: must be in [1, 16]"),
              (["--weight-segments", "-1"], "command line: --weight-segments: must be finite and >= 0")]
     for options, named in cases:

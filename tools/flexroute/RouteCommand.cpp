@@ -11,6 +11,7 @@
 #include "Options.h"
 #include "OutputDirectory.h"
 #include "Progress.h"
+#include "RoutingChecks.h"
 #include "flexroute/common/Errors.h"
 #include "flexroute/loop/FeedbackLoop.h"
 #include "flexroute/outputs/ClearanceProfiles.h"
@@ -79,41 +80,6 @@ namespace flexroute::cli
                  "concurrency, at most 8); results do not depend on it")  //
                 ("quiet,q", po::bool_switch(), "no progress on stderr");
             return options;
-        }
-
-        /** The command-line option that overrides the routing setting \e key ("weights.length" ->
-            "weight-length", "grid_spacing" -> "grid-spacing"); see applyOverrides. */
-        std::string overrideOption(const std::string &key)
-        {
-            std::string option = key.rfind("weights.", 0) == 0 ? "weight-" + key.substr(8) : key;
-            std::replace(option.begin(), option.end(), '_', '-');
-            return option;
-        }
-
-        /** The router's own range checks, reported like every other scenario error: a setting the
-            command line gave by its option, one from the file by its key path (file, key, problem). */
-        void checkRoutingSettings(const po::variables_map &variables, const Scenario &scenario)
-        {
-            try
-            {
-                validateRoutingSettings(scenario);
-                RouteRequest::fromScenario(scenario).validate();
-            }
-            catch (const ScenarioError &error)
-            {
-                const std::string routing = "routing.";
-                if (error.keyPath().rfind(routing, 0) == 0)
-                {
-                    const std::string option = overrideOption(error.keyPath().substr(routing.size()));
-                    if (variables.count(option))
-                        throw ScenarioError("command line", "--" + option, error.problem());
-                }
-                throw;
-            }
-            catch (const InvalidArgument &error)
-            {
-                throw ScenarioError(scenario.sourceFile, "routing", error.what());
-            }
         }
 
         /** The --threads and --refine-time-limit values. \throws ScenarioError naming the option. */
@@ -260,12 +226,13 @@ namespace flexroute::cli
             progress.stage("reading", path);
             scenario = readScenario(path);
             applyOverrides(*variables, scenario);
-            checkRoutingSettings(*variables, scenario);
+            checkRoutingSettings(&*variables, scenario);
             WorldOptions worldOptions;
             worldOptions.threads = limits.threads;
             world = World::build(
                 scenario, worldOptions, [&](const std::string &stage, double done) { progress.fraction(stage, done); },
                 StopToken(&interrupted));
+            checkRoutingGrid(&*variables, scenario, *world);
         }
         catch (const Cancelled &)
         {

@@ -7,6 +7,7 @@
 #include "Commands.h"
 #include "Options.h"
 #include "Progress.h"
+#include "RoutingChecks.h"
 #include "flexroute/scenarios/ScenarioError.h"
 #include "flexroute/scenarios/ScenarioReader.h"
 #include "flexroute/scenarios/World.h"
@@ -42,10 +43,11 @@ namespace flexroute::cli
         {
             progress.stage("reading", path);
             const Scenario scenario = readScenario(path);
-            validateRoutingSettings(scenario);
+            checkRoutingSettings(nullptr, scenario);
             const auto world = World::build(
                 scenario, WorldOptions{}, [&](const std::string &stage, double done) { progress.fraction(stage, done); },
                 StopToken(&validateInterrupted));
+            checkRoutingGrid(nullptr, scenario, *world);
             const Bounds &bounds = world->bounds();
             std::printf("%s: valid scenario '%s': %zu obstacles, %zu triangles, bounds [%g %g %g] .. [%g %g %g]\n",
                         path.c_str(), scenario.name.c_str(), scenario.obstacles.size(), world->triangleCount(),
