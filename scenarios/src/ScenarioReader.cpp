@@ -789,6 +789,12 @@ namespace flexroute
             {
             };
 
+            /** More than kMaxScenarioValues values; \e mark is where the one past the cap starts. */
+            struct TooManyValues
+            {
+                YAML::Mark mark;
+            };
+
             explicit DocumentCounter(std::size_t maxEvents) : maxEvents_(maxEvents) {}
 
             void OnDocumentStart(const YAML::Mark &mark) override
@@ -797,21 +803,22 @@ namespace flexroute
                 count();
             }
             void OnDocumentEnd() override { count(); }
-            void OnNull(const YAML::Mark &, YAML::anchor_t) override { count(); }
-            void OnAlias(const YAML::Mark &, YAML::anchor_t) override { count(); }
-            void OnScalar(const YAML::Mark &, const std::string &, YAML::anchor_t, const std::string &) override
+            void OnNull(const YAML::Mark &mark, YAML::anchor_t) override { countValue(mark); }
+            void OnAlias(const YAML::Mark &mark, YAML::anchor_t) override { countValue(mark); }
+            void OnScalar(const YAML::Mark &mark, const std::string &, YAML::anchor_t, const std::string &) override
             {
-                count();
+                countValue(mark);
             }
-            void OnSequenceStart(const YAML::Mark &, const std::string &, YAML::anchor_t,
+            void OnSequenceStart(const YAML::Mark &mark, const std::string &, YAML::anchor_t,
                                  YAML::EmitterStyle::value) override
             {
-                count();
+                countValue(mark);
             }
             void OnSequenceEnd() override { count(); }
-            void OnMapStart(const YAML::Mark &, const std::string &, YAML::anchor_t, YAML::EmitterStyle::value) override
+            void OnMapStart(const YAML::Mark &mark, const std::string &, YAML::anchor_t,
+                            YAML::EmitterStyle::value) override
             {
-                count();
+                countValue(mark);
             }
             void OnMapEnd() override { count(); }
 
@@ -824,8 +831,16 @@ namespace flexroute
                     throw Runaway{};
             }
 
+            void countValue(const YAML::Mark &mark)
+            {
+                count();
+                if (++values_ > kMaxScenarioValues)
+                    throw TooManyValues{mark};
+            }
+
             std::size_t maxEvents_;
             std::size_t events_{0};
+            std::size_t values_{0};
             std::vector<YAML::Mark> starts_;
         };
 
@@ -862,6 +877,12 @@ namespace flexroute
             catch (const DocumentCounter::Runaway &)
             {
                 context.fail("", "not valid YAML: the YAML parser stopped making progress");
+            }
+            catch (const DocumentCounter::TooManyValues &error)
+            {
+                context.fail("", "holds more than " + std::to_string(kMaxScenarioValues) +
+                                     " YAML values (a scenario file may hold at most that many; put bulk geometry "
+                                     "in mesh files)" + location(error.mark));
             }
             catch (const YAML::DeepRecursion &error)
             {

@@ -1,6 +1,6 @@
 #!/usr/bin/env python3
 """Writes the bad-input cases that cannot be committed (FIFOs, symbolic-link loops, sparse
-multi-GiB files, a 4 MiB scenario) into DIR: DIR/<case>.yaml and what they reference.
+multi-GiB files, 4 MiB scenarios) into DIR: DIR/<case>.yaml and what they reference.
 usage: generate.py DIR    (the cases are listed in generated.tsv beside this script)"""
 import os, random, shutil, struct, sys
 
@@ -52,6 +52,15 @@ def main():
     scenario(out, "mesh-sparse-3gib-ply", "sparse.ply")
     sparse(os.path.join(out, "sparse.gltf"), three, b'{"asset": {"version": "2.0"}, "extras": "')
     scenario(out, "mesh-sparse-3gib-gltf", "sparse.gltf")
+    # Within the 4 MiB cap, text that is almost all YAML values: 4 M nulls (`,` in a flow list), 2 M
+    # numbers, and nested lists each short but together as many (issue 20: 1.9 GB and 39 s before).
+    room = (4 << 20) - len(HEAD) - 1024
+    with open(os.path.join(out, "flow-list-commas-4mib.yaml"), "w") as f:
+        f.write(HEAD.replace("obstacles:\n", "extensions: {junk: [" + "," * room + "]}\n"))
+    with open(os.path.join(out, "flow-list-numbers-4mib.yaml"), "w") as f:
+        f.write(HEAD.replace("obstacles:\n", "extensions: {junk: [" + "0," * (room // 2) + "]}\n"))
+    with open(os.path.join(out, "nested-lists-4mib.yaml"), "w") as f:
+        f.write(HEAD.replace("obstacles:\n", "extensions: {junk: [" + "[,,,,,,,,,,,,,,,,,,,,]," * (room // 23) + "]}\n"))
 
 if __name__ == "__main__":
     main()

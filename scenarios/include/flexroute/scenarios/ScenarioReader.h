@@ -13,6 +13,13 @@ namespace flexroute
         about 100 bytes of memory per byte of YAML) and time (about 1.5 s per MiB). */
     constexpr std::size_t kMaxScenarioBytes = std::size_t{4} << 20;
 
+    /** \brief The most YAML values (scalars, nulls, aliases, lists and maps) a scenario may hold:
+        1,500,000. yaml-cpp builds about 450 bytes and 8 us per value, and text can hold one value
+        per byte (4 MiB of `,` in a flow list is 4 M nulls: 1.9 GB and 30 s), while a scenario's
+        keys keep it below about 0.25 values per byte (4 MiB of spheres: 0.86 M values). Counted
+        by a pre-scan with the parser alone, before any value is built. */
+    constexpr std::size_t kMaxScenarioValues = 1500000;
+
     /** \brief Reads and validates a `flexroute-scenario/1` file (YAML; JSON is accepted as YAML).
 
         Mesh files are resolved against the folder of \e path. Every rule of docs/scenario.md is checked
@@ -21,8 +28,8 @@ namespace flexroute
         The returned Scenario has Scenario::sourceFile = \e path, unit port directions and axes, and
         every default applied (Scenario::bounds stays empty when the file has no `bounds:`).
         \throws ScenarioError naming \e path, the key path (e.g. `obstacles[3].torus.minor_radius`)
-        and the problem when the file is missing, unreadable, larger than kMaxScenarioBytes, not
-        YAML, or breaks any rule of the format. Never crashes on any input. */
+        and the problem when the file is missing, unreadable, larger than kMaxScenarioBytes or
+        kMaxScenarioValues, not YAML, or breaks any rule of the format. Never crashes on any input. */
     Scenario readScenario(const std::string &path);
 
     /** \brief Parses and validates scenario text, as readScenario does for a file's contents.
