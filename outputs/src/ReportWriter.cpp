@@ -67,7 +67,7 @@ namespace flexroute
             };
             const RefinedResult::Figures q = r ? r->figures : RefinedResult::Figures{};
             row("length", figureText(n.length, " mm"), figureText(q.length, " mm"));
-            row("bends", std::to_string(n.bends), kNone);
+            row("bends", n.bends ? std::to_string(*n.bends) : std::string(kNone), kNone);
             row("min bend radius", nullableText(n.minBendRadius, " mm"), nullableText(q.minBendRadius, " mm"));
             row("min straight (ends doubled)", nullableText(n.minStraightLength, " mm"), kNone);
             row("min clearance", figureText(n.minClearance, " mm"), nullableText(q.minClearance, " mm"));

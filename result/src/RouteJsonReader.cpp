@@ -1,9 +1,13 @@
 #include "flexroute/result/RouteJsonReader.h"
 
+#include <cerrno>
 #include <cmath>
-#include <fstream>
+#include <cstring>
 #include <limits>
-#include <sstream>
+
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include <nlohmann/json.hpp>
 
@@ -185,7 +189,8 @@ namespace flexroute
             nominal.minBendRadius = node.real("min_bend_radius");
             nominal.minStraightLength = node.real("min_straight_length");
             nominal.minClearance = node.real("min_clearance");
-            nominal.bends = node.integer("bends");
+            if (node.has("bends"))
+                nominal.bends = node.integer("bends");
             return nominal;
         }
 
@@ -237,14 +242,22 @@ namespace flexroute
             refined.feedbackIterations = node.integer("feedback_iterations");
             for (const Node &item : node.objects("samples"))
                 refined.samples.push_back(sampleFrom(item, true));
-            refined.status = node.string("status");
-            refined.message = node.string("message");
-            refined.optimizer = node.string("optimizer");
-            refined.objective = node.real("objective");
-            refined.weights = weightsFrom(node.object("weights"));
-            refined.before = figuresFrom(node.object("before"));
-            for (const Node &item : node.objects("iterations"))
-                refined.iterations.push_back(iterationFrom(item));
+            // The extra keys of flexroute: optional (another tool need not write them), checked when present.
+            if (node.has("status"))
+                refined.status = node.string("status");
+            if (node.has("message"))
+                refined.message = node.string("message");
+            if (node.has("optimizer"))
+                refined.optimizer = node.string("optimizer");
+            if (node.has("objective"))
+                refined.objective = node.real("objective");
+            if (node.has("weights"))
+                refined.weights = weightsFrom(node.object("weights"));
+            if (node.has("before"))
+                refined.before = figuresFrom(node.object("before"));
+            if (node.has("iterations"))
+                for (const Node &item : node.objects("iterations"))
+                    refined.iterations.push_back(iterationFrom(item));
             return refined;
         }
 
@@ -261,9 +274,12 @@ namespace flexroute
             stats.heapSize = node.count("heap_size");
             stats.roadmapNodes = node.count("roadmap_nodes");
             stats.edgesChecked = node.count("edges_checked");
-            stats.collidingExtractions = node.count("colliding_extractions");
-            stats.routeNodes = node.count("route_nodes");
-            stats.exclusionFactor = node.real("exclusion_factor");
+            if (node.has("colliding_extractions"))
+                stats.collidingExtractions = node.count("colliding_extractions");
+            if (node.has("route_nodes"))
+                stats.routeNodes = node.count("route_nodes");
+            if (node.has("exclusion_factor"))
+                stats.exclusionFactor = node.real("exclusion_factor");
             const Node time = node.object("time");
             stats.time = {time.real("prepare"), time.real("sweep"), time.real("search"), time.real("refine"),
                           time.real("total")};
@@ -301,6 +317,58 @@ namespace flexroute
             result.components.push_back(std::move(component));
             return result;
         }
+
+        std::string fileKind(mode_t mode)
+        {
+            if (S_ISDIR(mode))
+                return "a directory";
+            if (S_ISFIFO(mode))
+                return "a FIFO";
+            if (S_ISCHR(mode) || S_ISBLK(mode))
+                return "a device";
+            if (S_ISSOCK(mode))
+                return "a socket";
+            return "not a regular file";
+        }
+
+        /** The text of the route file \e path: a regular file (opened without blocking, so a FIFO is
+            refused, never waited on) of at most kMaxRouteFileBytes, read with one allocation. */
+        std::string routeFileText(const std::string &path)
+        {
+            const int fd = ::open(path.c_str(), O_RDONLY | O_NONBLOCK | O_CLOEXEC);
+            if (fd < 0)
+                throw InvalidArgument(std::string("cannot open the route file: ") + std::strerror(errno));
+            struct Closer
+            {
+                int fd;
+                ~Closer() { ::close(fd); }
+            } closer{fd};
+            struct stat status{};
+            if (::fstat(fd, &status) != 0)
+                throw InvalidArgument(std::string("cannot read the route file: ") + std::strerror(errno));
+            if (!S_ISREG(status.st_mode))
+                throw InvalidArgument("is " + fileKind(status.st_mode) + ", not a route file");
+            const auto size = static_cast<std::uint64_t>(status.st_size);
+            if (size > kMaxRouteFileBytes)
+                throw InvalidArgument("is " + std::to_string(size) + " bytes, more than the " +
+                                      std::to_string(kMaxRouteFileBytes) + " bytes (" +
+                                      std::to_string(kMaxRouteFileBytes >> 20) + " MiB) a route file may hold");
+            std::string text(static_cast<std::size_t>(size), '\0');
+            std::size_t done = 0;
+            while (done < text.size())
+            {
+                const ssize_t n = ::read(fd, text.data() + done, text.size() - done);
+                if (n < 0 && errno == EINTR)
+                    continue;
+                if (n < 0)
+                    throw InvalidArgument(std::string("cannot read the route file: ") + std::strerror(errno));
+                if (n == 0)
+                    break;  // the file shrank while read: parse what is there
+                done += static_cast<std::size_t>(n);
+            }
+            text.resize(done);
+            return text;
+        }
     }  // namespace
 
     RouteResult readRouteJson(const std::string &text)
@@ -319,14 +387,9 @@ namespace flexroute
 
     RouteResult readRouteFile(const std::string &path)
     {
-        std::ifstream in(path, std::ios::binary);
-        if (!in)
-            throw InvalidArgument(path + ": cannot open the route file");
-        std::ostringstream text;
-        text << in.rdbuf();
         try
         {
-            return readRouteJson(text.str());
+            return readRouteJson(routeFileText(path));
         }
         catch (const InvalidArgument &error)
         {

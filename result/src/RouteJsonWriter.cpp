@@ -64,14 +64,16 @@ namespace flexroute
             json segments = json::array();
             for (const CurvePiece &piece : nominal.segments)
                 segments.push_back(jsonSegment(piece));
-            return {{"length", jsonReal(nominal.length)},
-                    {"cost", jsonReal(nominal.cost)},
-                    {"min_bend_radius", jsonReal(nominal.minBendRadius)},
-                    {"min_straight_length", jsonReal(nominal.minStraightLength)},
-                    {"min_clearance", jsonReal(nominal.minClearance)},
-                    {"bends", nominal.bends},
-                    {"segments", std::move(segments)},
-                    {"samples", jsonSamples(nominal.samples, false)}};
+            json out{{"length", jsonReal(nominal.length)},
+                     {"cost", jsonReal(nominal.cost)},
+                     {"min_bend_radius", jsonReal(nominal.minBendRadius)},
+                     {"min_straight_length", jsonReal(nominal.minStraightLength)},
+                     {"min_clearance", jsonReal(nominal.minClearance)},
+                     {"segments", std::move(segments)},
+                     {"samples", jsonSamples(nominal.samples, false)}};
+            if (nominal.bends)
+                out["bends"] = *nominal.bends;
+            return out;
         }
 
         json jsonWeights(const LoopWeights &w)
@@ -133,9 +135,10 @@ namespace flexroute
                      {"message", refined.message},
                      {"optimizer", refined.optimizer},
                      {"objective", jsonReal(refined.objective)},
-                     {"weights", jsonWeights(refined.weights)},
                      {"before", std::move(before)},
                      {"iterations", std::move(iterations)}};
+            if (refined.weights)
+                out["weights"] = jsonWeights(*refined.weights);
             addFigures(out, refined.figures);
             return out;
         }

@@ -95,11 +95,12 @@ namespace flexroute
             return {p, t};
         }
 
+        /** The point at arc length s; the piece holding s is found by bisection (offsets ascending: every
+            piece's length is finite and >= 0, see Verifier::sampleable_), the earlier one at a joint. */
         std::pair<Eigen::Vector3d, Eigen::Vector3d> pointAt(const Chain &chain, double s)
         {
-            std::size_t i = 0;
-            while (i + 1 < chain.pieces.size() && s > chain.offsets[i] + geometricLength(chain.pieces[i]))
-                ++i;
+            const auto after = std::lower_bound(chain.offsets.begin() + 1, chain.offsets.end(), s);
+            const std::size_t i = static_cast<std::size_t>(after - chain.offsets.begin()) - 1;
             const CurvePiece &piece = chain.pieces[i];
             return pointOn(piece, std::clamp(s - chain.offsets[i], 0.0, geometricLength(piece)));
         }
@@ -152,6 +153,7 @@ namespace flexroute
                 }
                 chain_.length = offset;
                 report_.length = offset;
+                sampleable_ = checkSampleable();
                 checkSegments();
                 checkPorts();
                 checkJoints();
@@ -169,12 +171,45 @@ namespace flexroute
             void checkHeader()
             {
                 out_.begin("status");
+                if (route_.scenario != scenario_.name)
+                    out_.fail("status", "scenario", 0, 0,
+                              "is \"" + route_.scenario + "\", the scenario's name is \"" + scenario_.name + "\"");
                 if (route_.format != kRouteFormat1)
                     out_.fail("status", "format", 0, 0,
                               "is \"" + route_.format + "\", required \"" + std::string(kRouteFormat1) + "\"");
                 if (route_.status != ResultStatus::Solved)
                     out_.fail("status", "status", 0, 0,
                               "is \"" + std::string(toString(route_.status)) + "\", required \"solved\"");
+            }
+
+            /** Whether the dense checks (collision, bounds, the clearance term of the cost) can run: every
+                piece's length finite and >= 0, and the route no longer than its samples, at most 1 mm
+                apart, can cover (a longer route breaks the sample rule anyway: without this bound a
+                huge segment would take unbounded time), within kMaxDenseSamples samples. */
+            bool checkSampleable()
+            {
+                for (const CurvePiece &piece : chain_.pieces)
+                    if (!(geometricLength(piece) >= 0.0 && std::isfinite(geometricLength(piece))))
+                    {
+                        skipped_ = "a segment's length is not a finite number >= 0";
+                        return false;
+                    }
+                const std::size_t samples = nominal_->samples.size();
+                const double covered = samples < 2 ? 0.0 : static_cast<double>(samples - 1) * kMaxSampleGap;
+                if (chain_.length > covered + tol_.position * std::max(1.0, chain_.length))
+                {
+                    skipped_ = "the segments are " + general(chain_.length) + " mm long, more than the " +
+                               std::to_string(samples) + " samples at most 1 mm apart cover (" + general(covered) + " mm)";
+                    tooFewSamples_ = true;
+                    return false;
+                }
+                if (chain_.length / tol_.sampleStep > kMaxDenseSamples)
+                {
+                    skipped_ = "the route is " + general(chain_.length) + " mm long: more than " +
+                               general(kMaxDenseSamples) + " dense samples every " + general(tol_.sampleStep) + " mm";
+                    return false;
+                }
+                return true;
             }
 
             void checkSegments()
@@ -360,8 +395,12 @@ namespace flexroute
             {
                 out_.begin("collision");
                 out_.begin("bounds");
-                if (!(tol_.sampleStep > 0.0))
-                    throw InvalidArgument("verifyRoute: sample step " + general(tol_.sampleStep) + " must be > 0");
+                if (!sampleable_)
+                {
+                    out_.fail("collision", "nominal.segments", 0, 0, "not checked: " + skipped_);
+                    out_.fail("bounds", "nominal.segments", 0, 0, "not checked: " + skipped_);
+                    return;
+                }
                 const double radius = scenario_.component.radius;
                 const double clearance = scenario_.component.clearance;
                 const double portLeg = 0.5 * scenario_.component.minStraightLength;
@@ -474,7 +513,8 @@ namespace flexroute
                             tolerance(report_.minBendRadius));
                 checkFigure("nominal.min_straight_length", nominal.minStraightLength, report_.minStraightLength,
                             tolerance(report_.minStraightLength));
-                checkFigure("nominal.bends", nominal.bends, report_.arcCount, 0.0);
+                if (nominal.bends)
+                    checkFigure("nominal.bends", *nominal.bends, report_.arcCount, 0.0);
                 checkMinClearance(nominal);
                 checkCost(nominal);
             }
@@ -519,18 +559,26 @@ namespace flexroute
             {
                 const double cost = nominal.cost;
                 RoutingWeights weights = scenario_.routing.weights;
-                if (refined_ != nullptr)
+                if (refined_ != nullptr && refined_->weights)
                 {
-                    weights.length = refined_->weights.length;
-                    weights.clearance = refined_->weights.clearance;
-                    weights.segments = refined_->weights.segments;
+                    weights.length = refined_->weights->length;
+                    weights.clearance = refined_->weights->clearance;
+                    weights.segments = refined_->weights->segments;
                 }
                 const double cell = world_.fieldCellSize();
                 const double step = cell > 0.0 ? std::min(tol_.sampleStep, cell / 8.0) : tol_.sampleStep;
                 const RoutingCost eq12(weights, scenario_.component.radius, step,
                                        [this](const Eigen::Vector3d &p) { return world_.clearanceCost(p); });
                 RoutingCost::PieceQuadrature clearance;
-                double tolerance = tol_.figure * std::max(1.0, std::abs(cost));
+                if (eq12.hasClearanceTerm() && !(sampleable_ && report_.length / step <= kMaxDenseSamples))
+                {
+                    out_.fail("figures", "nominal.cost", cost, 0, "not checked: " +
+                              (sampleable_ ? "the clearance integral needs more than " + general(kMaxDenseSamples) +
+                                                 " points every " + general(step) + " mm" : skipped_));
+                    return;
+                }
+                const double exact = eq12.cost(report_.length, report_.arcCount, 0.0);
+                double tolerance = tol_.figure * std::max(1.0, std::isfinite(exact) ? std::abs(exact) : 1.0);
                 double quadrature = 0.0;
                 if (eq12.hasClearanceTerm())
                 {
@@ -543,7 +591,7 @@ namespace flexroute
                 const double recomputed = eq12.cost(report_.length, report_.arcCount, clearance.integral);
                 const std::string terms =
                     eq12.hasClearanceTerm() ? "w_L * length + w_N * bends + w_phi * A * int phi ds" : "w_L * length + w_N * bends";
-                if (!(std::abs(cost - recomputed) <= tolerance))
+                if (!std::isfinite(cost) || !(std::abs(cost - recomputed) <= tolerance))
                     out_.fail("figures", "nominal.cost", cost, recomputed,
                               "reported " + general(cost) + ", Eq. 12 recomputed " + general(recomputed) + " = " + terms +
                                   " (tolerance " + general(tolerance) + ")");
@@ -557,18 +605,26 @@ namespace flexroute
             void checkSamples()
             {
                 out_.begin("samples");
+                if (tooFewSamples_)
+                    out_.fail("samples", "nominal.samples", static_cast<double>(nominal_->samples.size()),
+                              std::ceil(chain_.length) + 1.0, skipped_ + "; required from s=0 to s=length");
                 const std::vector<ConfigurationSample> &samples = nominal_->samples;
                 if (samples.empty())
                 {
                     out_.fail("samples", "nominal.samples", 0, 2, "empty, required from s=0 to s=length");
                     return;
                 }
-                checkSampleRange(samples, "nominal", chain_.length);
+                checkSampleRange("samples", samples, "nominal", chain_.length,
+                                 tol_.position * std::max(1.0, chain_.length));
                 double minReported = kInfinity;
                 for (std::size_t i = 0; i < samples.size(); ++i)
                 {
                     const ConfigurationSample &sample = samples[i];
                     const std::string key = "nominal.samples[" + std::to_string(i) + "]";
+                    checkSampleClearance(sample, key);
+                    minReported = std::min(minReported, sample.clearance);
+                    if (!sampleable_)
+                        continue;  // the segments are broken (reported): no point of them to compare with
                     const auto [p, t] = pointAt(chain_, sample.s);
                     const double off = (sample.position - p).norm();
                     if (off > tol_.position * std::max(1.0, chain_.length))
@@ -578,8 +634,6 @@ namespace flexroute
                     if (turn > tol_.direction)
                         out_.fail("samples", key + ".tangent", turn, 0.0,
                                   "differs by " + general(turn) + " from the segments' tangent at s=" + fixed(sample.s, 3));
-                    checkSampleClearance(sample, key);
-                    minReported = std::min(minReported, sample.clearance);
                 }
                 const double reported = nominal_->minClearance;
                 if (std::isfinite(minReported) && reported > minReported + tol_.position)
@@ -587,25 +641,27 @@ namespace flexroute
                               "reported " + general(reported) + " > the smallest sample clearance " + general(minReported));
             }
 
-            void checkSampleRange(const std::vector<ConfigurationSample> &samples, const std::string &path, double length)
+            /** s from 0 to \e length (within \e endTolerance), steps in (0, 1] mm, unit tangents. */
+            void checkSampleRange(const std::string &check, const std::vector<ConfigurationSample> &samples,
+                                  const std::string &path, double length, double endTolerance)
             {
                 if (std::abs(samples.front().s) > tol_.position)
-                    out_.fail("samples", path + ".samples[0].s", samples.front().s, 0.0, "first s must be 0");
-                if (std::abs(samples.back().s - length) > tol_.position * std::max(1.0, length))
-                    out_.fail("samples", path + ".samples[" + std::to_string(samples.size() - 1) + "].s", samples.back().s,
+                    out_.fail(check, path + ".samples[0].s", samples.front().s, 0.0, "first s must be 0");
+                if (!(std::abs(samples.back().s - length) <= endTolerance))
+                    out_.fail(check, path + ".samples[" + std::to_string(samples.size() - 1) + "].s", samples.back().s,
                               length, "last s is " + general(samples.back().s) + ", required the length " + general(length));
                 for (std::size_t i = 1; i < samples.size(); ++i)
                 {
                     const double gap = samples[i].s - samples[i - 1].s;
                     if (!(gap > 0.0) || gap > kMaxSampleGap + 1e-9)
-                        out_.fail("samples", path + ".samples[" + std::to_string(i) + "].s", gap, kMaxSampleGap,
+                        out_.fail(check, path + ".samples[" + std::to_string(i) + "].s", gap, kMaxSampleGap,
                                   "step " + general(gap) + " mm from the previous sample, required in (0, 1]");
                 }
                 for (std::size_t i = 0; i < samples.size(); ++i)
                 {
                     const double norm = samples[i].tangent.norm();
                     if (std::abs(norm - 1.0) > tol_.direction)
-                        out_.fail("samples", path + ".samples[" + std::to_string(i) + "].tangent", norm, 1.0,
+                        out_.fail(check, path + ".samples[" + std::to_string(i) + "].tangent", norm, 1.0,
                                   "tangent length " + general(norm) + ", required 1");
                 }
             }
@@ -631,6 +687,10 @@ namespace flexroute
                     out_.fail("refined", "refined.samples", 0, 2, "empty");
                     return;
                 }
+                // s may be the polyline's or a smooth curve's arc length: the refined length tolerance.
+                checkSampleRange("refined", samples, "refined", refined_->figures.length,
+                                 tol_.refinedLength * std::max(1.0, refined_->figures.length));
+                checkRefinedFigures();
                 double polyline = 0.0, minClearance = kInfinity, maxCurvature = 0.0;
                 for (std::size_t i = 0; i < samples.size(); ++i)
                 {
@@ -638,6 +698,9 @@ namespace flexroute
                         polyline += (samples[i].position - samples[i - 1].position).norm();
                     minClearance = std::min(minClearance, samples[i].clearance);
                     maxCurvature = std::max(maxCurvature, samples[i].curvature);
+                    if (!(samples[i].curvature >= 0.0))
+                        out_.fail("refined", "refined.samples[" + std::to_string(i) + "].curvature", samples[i].curvature,
+                                  0.0, "curvature " + general(samples[i].curvature) + ", required >= 0");
                     const double expected = world_.distance(samples[i].position) - scenario_.component.radius;
                     if (!(std::isinf(expected) && std::isinf(samples[i].clearance)) &&
                         !(std::abs(samples[i].clearance - expected) <= tol_.position))
@@ -649,10 +712,6 @@ namespace flexroute
                 if (std::abs(length - polyline) > tol_.refinedLength * std::max(1.0, polyline))
                     out_.fail("refined", "refined.length", length, polyline,
                               "reported " + general(length) + ", sample polyline " + general(polyline));
-                if (std::abs(samples.front().s) > tol_.position ||
-                    std::abs(samples.back().s - length) > tol_.refinedLength * std::max(1.0, length))
-                    out_.fail("refined", "refined.samples[].s", samples.back().s, length,
-                              "samples must run from s=0 to s=length");
                 checkRefinedPort("refined start", samples.front().position, scenario_.start.position);
                 checkRefinedPort("refined end", samples.back().position, scenario_.goal.position);
                 const double reportedMin = refined_->figures.minClearance;
@@ -672,11 +731,38 @@ namespace flexroute
                                   general(tol_.refinedPort) + ")");
             }
 
+            /** The refined figures no sample shows: the design, the contact energy, the feedback count. */
+            void checkRefinedFigures()
+            {
+                const RefinedResult::Design &design = refined_->design;
+                if (!(std::isfinite(design.lengthScale) && design.lengthScale > 0.0))
+                    out_.fail("refined", "refined.design.length_scale", design.lengthScale, 1.0,
+                              "is " + reportedText(design.lengthScale) + ", required a finite number > 0");
+                for (const auto &[key, twist] : {std::pair<const char *, double>{"twist_start", design.twistStart},
+                                                 {"twist_goal", design.twistGoal}})
+                    if (!std::isfinite(twist))
+                        out_.fail("refined", std::string("refined.design.") + key, 0, 0, "is null, required a finite angle");
+                const double energy = refined_->figures.contactEnergy;
+                if (!(std::isfinite(energy) && energy >= 0.0))
+                    out_.fail("refined", "refined.contact_energy", energy, 0.0,
+                              "is " + reportedText(energy) + ", required a finite number >= 0");
+                const int budget = scenario_.refinement ? scenario_.refinement->feedbackIterations : 0;
+                if (refined_->feedbackIterations < 0 || refined_->feedbackIterations > budget)
+                    out_.fail("refined", "refined.feedback_iterations", refined_->feedbackIterations, budget,
+                              "is " + std::to_string(refined_->feedbackIterations) + ", required in [0, " +
+                                  std::to_string(budget) + "] (refinement.feedback_iterations)");
+            }
+
             void checkRefinedBendRadius(double maxCurvature)
             {
-                if (maxCurvature <= 0.0)
-                    return;
                 const double reported = refined_->figures.minBendRadius;
+                if (maxCurvature <= 0.0)
+                {
+                    if (std::isfinite(reported))
+                        out_.fail("refined", "refined.min_bend_radius", reported, kInfinity,
+                                  "reported " + general(reported) + ", required null (every sample's curvature is 0)");
+                    return;
+                }
                 const double expected = 1.0 / maxCurvature;
                 if (!(std::abs(reported - expected) <= tol_.figure * std::max(1.0, expected)))
                     out_.fail("refined", "refined.min_bend_radius", reported, expected,
@@ -706,6 +792,9 @@ namespace flexroute
             VerificationReport &report_;
             Collector out_;
             Chain chain_;
+            bool sampleable_{false};
+            bool tooFewSamples_{false};
+            std::string skipped_;  ///< why the dense checks did not run
         };
     }  // namespace
 

@@ -76,3 +76,20 @@ if(TARGET flexroute)
                          FIXTURES_REQUIRED badinput_generated)
   endforeach()
 endif()
+
+# The bad-input corpus of `flexroute verify` (tests/badinput/verify_cases.py): doctored route.json files
+# and route paths that are not files, each with its exit status and message (issue 20, finding 13).
+if(TARGET flexroute)
+  execute_process(COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verify_cases.py - - list
+                  OUTPUT_VARIABLE verify_cases OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE listed)
+  if(NOT listed EQUAL 0)
+    message(FATAL_ERROR "tests/badinput/verify_cases.py list failed")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verify_cases.py)
+  foreach(case IN LISTS verify_cases)
+    add_test(NAME badinput.verify.${case}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verify_cases.py $<TARGET_FILE:flexroute>
+              ${CMAKE_CURRENT_BINARY_DIR}/verify/${case} ${case})
+    set_tests_properties(badinput.verify.${case} PROPERTIES TIMEOUT 120 LABELS badinput)
+  endforeach()
+endif()

@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -77,7 +78,7 @@ namespace
         refined.message = "the feedback budget ran out";
         refined.optimizer = "nelder-mead";
         refined.objective = kInfinity;
-        refined.weights = {0.75, 0.5, 0.0, 1.125};
+        refined.weights = LoopWeights{0.75, 0.5, 0.0, 1.125};
         refined.before = {374.5, 35.0, -0.5, 12.5, false};
         refined.iterations = {iterationRecord(0), iterationRecord(1)};
         component.refined = refined;
@@ -206,7 +207,8 @@ TEST(RouteJson, ReadingGivesEveryWrittenValueBack)
     EXPECT_EQ(r.message, "the feedback budget ran out");
     EXPECT_EQ(r.optimizer, "nelder-mead");
     EXPECT_TRUE(std::isinf(r.objective));
-    EXPECT_EQ(r.weights.bend, 1.125);
+    ASSERT_TRUE(r.weights);
+    EXPECT_EQ(r.weights->bend, 1.125);
     EXPECT_EQ(r.before.minClearance, -0.5);
     EXPECT_EQ(r.before.contactEnergy, 12.5);
     EXPECT_FALSE(r.before.feasible);
@@ -390,7 +392,7 @@ TEST(RouteJsonReader, FileErrorsNameThePath)
     }
     catch (const InvalidArgument &error)
     {
-        EXPECT_EQ(std::string(error.what()), missing + ": cannot open the route file");
+        EXPECT_EQ(std::string(error.what()), missing + ": cannot open the route file: No such file or directory");
     }
     const std::string broken = (dir / "route.json").string();
     nlohmann::json j = written(test::routeResult(test::threeBendRoute(), scenario(), world()));
@@ -424,4 +426,58 @@ TEST(RouteJsonWriter, RefusesWhatFormat1CannotHold)
     RouteResult disagreeing = fullResult();
     disagreeing.components.front().status = ResultStatus::NoRoute;
     EXPECT_THROW(writeRouteJson(disagreeing), InvalidArgument);
+}
+
+TEST(RouteJsonReader, ContractKeysAloneAreEnough)
+{
+    // shared/spec/route.md: another tool may write the contract's keys only; flexroute's extras are optional.
+    nlohmann::json j = written(fullResult());
+    j["nominal"].erase("bends");
+    for (const char *extra : {"status", "message", "optimizer", "objective", "weights", "before", "iterations"})
+        j["refined"].erase(extra);
+    for (const char *extra : {"colliding_extractions", "route_nodes", "exclusion_factor"})
+        j["stats"].erase(extra);
+    const RouteResult read = readRouteJson(j.dump());
+    const ComponentResult &component = read.components.front();
+    EXPECT_FALSE(component.nominal->bends);
+    ASSERT_TRUE(component.refined);
+    EXPECT_FALSE(component.refined->weights);
+    EXPECT_TRUE(component.refined->iterations.empty());
+    EXPECT_EQ(component.stats.routeNodes, 0u);
+    // An extra that is present is still type-checked.
+    j["refined"]["weights"] = "heavy";
+    EXPECT_NE(readError(j).find("refined.weights: must be an object"), std::string::npos) << readError(j);
+}
+
+TEST(RouteJsonReader, RouteFileMustBeASmallRegularFile)
+{
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("flexroute-routefile-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto errorOf = [](const std::string &path) {
+        try
+        {
+            readRouteFile(path);
+        }
+        catch (const InvalidArgument &error)
+        {
+            return std::string(error.what());
+        }
+        return std::string();
+    };
+    const std::string fifo = (dir / "fifo").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_EQ(errorOf(fifo), fifo + ": is a FIFO, not a route file");  // refused, not waited on
+    EXPECT_EQ(errorOf(dir.string()), dir.string() + ": is a directory, not a route file");
+    EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: is a device, not a route file");
+    const std::string huge = (dir / "huge.json").string();
+    {
+        std::ofstream out(huge);
+        out << "{";
+    }
+    std::filesystem::resize_file(huge, kMaxRouteFileBytes + 1);  // sparse: nothing is read
+    EXPECT_NE(errorOf(huge).find("is 67108865 bytes, more than the 67108864 bytes (64 MiB)"), std::string::npos)
+        << errorOf(huge);
+    std::filesystem::remove_all(dir);
 }

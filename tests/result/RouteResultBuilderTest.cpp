@@ -184,7 +184,8 @@ TEST(RouteResultBuilder, RefinedPartAndMessageComeFromTheLoop)
     EXPECT_TRUE(std::isinf(r.samples[1].clearance) && r.samples[1].clearance > 0);
     EXPECT_EQ(r.status, "not_accepted");
     EXPECT_EQ(r.optimizer, "ipopt");
-    EXPECT_EQ(r.weights.bend, 2.0);
+    ASSERT_TRUE(r.weights);
+    EXPECT_EQ(r.weights->bend, 2.0);
     EXPECT_EQ(r.before.minBendRadius, 30.0);
     EXPECT_EQ(r.before.contactEnergy, 2.5);
     ASSERT_EQ(r.iterations.size(), 1u);

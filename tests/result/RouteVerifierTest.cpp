@@ -2,6 +2,7 @@
 // with its actual and required value.
 #include <gtest/gtest.h>
 
+#include <functional>
 #include <set>
 
 #include "result/ResultTestSupport.h"
@@ -286,4 +287,99 @@ TEST(VerifyRoute, RefinedPartIsCheckedAgainstItsOwnSamples)
     lieRefined->samples[0].clearance = f.world->distance(Eigen::Vector3d(0, 0, -0.5)) - 2.0;
     report = verifyRoute(f.scenario, *f.world, lie);
     EXPECT_FALSE(check(report, "refined")->passed);
+}
+
+TEST(VerifyRoute, ScenarioNameMustBeTheScenarios)
+{
+    Fixture f;
+    RouteResult other = f.result;
+    other.scenario = "three-tori";
+    const VerificationReport report = verifyRoute(f.scenario, *f.world, other);
+    expectOnlyFailing(report, {"status"});
+    EXPECT_EQ(firstViolation(report, "status")->where, "scenario");
+}
+
+TEST(VerifyRoute, NullCostIsNotAPass)
+{
+    // A null cost reads as +inf; a tolerance relative to it was +inf too and passed it (issue 20).
+    Fixture f;
+    f.nominal().cost = kInfinity;
+    const VerificationReport report = verifyRoute(f.scenario, *f.world, f.result);
+    expectOnlyFailing(report, {"figures"});
+    EXPECT_EQ(firstViolation(report, "figures")->where, "nominal.cost");
+}
+
+TEST(VerifyRoute, HugeFiniteSegmentIsReportedNotSampled)
+{
+    // The last leg ends at z = 1e9: 4e9 dense samples at 0.25 mm. The route is longer than its samples
+    // (at most 1 mm apart) can cover, so the dense checks are reported as not checked, without sampling.
+    Fixture f;
+    CurvePiece &last = f.nominal().segments.back();
+    last.end.z() = 1e9;
+    last.length = (last.end - last.start).norm();
+    const VerificationReport report = verifyRoute(f.scenario, *f.world, f.result);
+    EXPECT_EQ(report.denseSamples, 0u);
+    for (const char *name : {"collision", "bounds", "samples"})
+        EXPECT_FALSE(check(report, name)->passed) << name << "\n" << report.text();
+    EXPECT_NE(firstViolation(report, "collision")->message.find("not checked: the segments are"), std::string::npos)
+        << report.text();
+}
+
+TEST(VerifyRoute, DenseSamplingIsCapped)
+{
+    // A step so small that the route needs more than kMaxDenseSamples points: reported, not run.
+    Fixture f;
+    VerificationTolerances tiny;
+    tiny.sampleStep = f.route.length() / (2.0 * kMaxDenseSamples);
+    const VerificationReport report = verifyRoute(f.scenario, *f.world, f.result, tiny);
+    EXPECT_EQ(report.denseSamples, 0u);
+    EXPECT_NE(firstViolation(report, "collision")->message.find("dense samples every"), std::string::npos)
+        << report.text();
+}
+
+TEST(VerifyRoute, ExtrasAreCheckedOnlyWhenPresent)
+{
+    // Another tool's file without flexroute's extras: no bends to compare, the scenario's weights for the cost.
+    Fixture f;
+    f.nominal().bends.reset();
+    VerificationReport report = verifyRoute(f.scenario, *f.world, f.result);
+    EXPECT_TRUE(report.ok()) << report.text();
+    Scenario weighted = f.scenario;
+    weighted.routing.weights.segments = 10.0;
+    f.nominal().cost = f.route.length() + 30.0;
+    EXPECT_TRUE(verifyRoute(weighted, *f.world, f.result).ok());
+}
+
+TEST(VerifyRoute, RefinedFiguresWithoutSamplesAreChecked)
+{
+    Fixture f;
+    RefinedResult refined;
+    // A straight refined shape along the first leg would not end at the goal; only the figures matter here.
+    for (const CurveSample &s : f.route.sample(0.5))
+        refined.samples.push_back({s.s, s.position, s.tangent, s.curvature,
+                                   f.world->distance(s.position) - f.scenario.component.radius});
+    f.result.components.front().refined = refined;
+    const auto violationsAt = [&](const std::function<void(RefinedResult &)> &lie) {
+        RouteResult doctored = f.result;
+        lie(*doctored.components.front().refined);
+        std::set<std::string> where;
+        for (const RouteViolation &v : verifyRoute(f.scenario, *f.world, doctored).violations)
+            where.insert(v.where);
+        return where;
+    };
+    EXPECT_EQ(violationsAt([](RefinedResult &r) { r.feedbackIterations = 1; }).count("refined.feedback_iterations"), 1u);
+    EXPECT_EQ(violationsAt([](RefinedResult &r) { r.figures.contactEnergy = -1.0; }).count("refined.contact_energy"), 1u);
+    EXPECT_EQ(violationsAt([](RefinedResult &r) { r.design.lengthScale = kInfinity; }).count("refined.design.length_scale"),
+              1u);
+    EXPECT_EQ(violationsAt([](RefinedResult &r) { r.samples[3].curvature = -0.5; }).count("refined.samples[3].curvature"),
+              1u);
+    EXPECT_EQ(violationsAt([](RefinedResult &r) { r.samples.erase(r.samples.begin() + 4, r.samples.begin() + 7); })
+                  .count("refined.samples[4].s"),
+              1u);  // a 2 mm step
+    EXPECT_EQ(violationsAt([](RefinedResult &r) {
+                  for (ConfigurationSample &s : r.samples)
+                      s.curvature = 0.0;
+                  r.figures.minBendRadius = 50.0;  // every curvature 0: the bend radius must be null
+              }).count("refined.min_bend_radius"),
+              1u);
 }

@@ -1,6 +1,7 @@
 #ifndef FLEXROUTE_RESULT_NOMINALRESULT_H
 #define FLEXROUTE_RESULT_NOMINALRESULT_H
 
+#include <optional>
 #include <vector>
 
 #include "flexroute/common/Constants.h"
@@ -27,7 +28,8 @@ namespace flexroute
         double minBendRadius{kInfinity};      ///< smallest arc radius [mm]; +inf without arcs
         double minStraightLength{kInfinity};  ///< spec convention (end runs doubled) [mm]; +inf without arcs
         double minClearance{kInfinity};       ///< minimum over the samples [mm]
-        int bends{0};                         ///< number of bends (an extra key of flexroute)
+        std::optional<int> bends;             ///< number of bends (an extra key of flexroute; absent when
+                                              ///< a file from another tool does not hold it)
     };
 }  // namespace flexroute
 

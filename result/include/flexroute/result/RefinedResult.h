@@ -1,6 +1,7 @@
 #ifndef FLEXROUTE_RESULT_REFINEDRESULT_H
 #define FLEXROUTE_RESULT_REFINEDRESULT_H
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -40,12 +41,13 @@ namespace flexroute
         Figures figures;                          ///< of q*
         int feedbackIterations{0};                ///< feedback updates applied
         std::vector<ConfigurationSample> samples; ///< of q*, with curvature
-        // The extra keys of flexroute:
+        // The extra keys of flexroute. A file from another tool need not hold them: read as these
+        // defaults then (weights as absent, since the verifier then judges the cost with the scenario's).
         std::string status;     ///< the loop's: "accepted", "not_accepted", "time_limit"
         std::string message;
         std::string optimizer;  ///< "nelder-mead" or "ipopt"
         double objective{kInfinity};  ///< the refinement objective of q*
-        LoopWeights weights;    ///< of the final pass
+        std::optional<LoopWeights> weights;  ///< of the final pass (always written by flexroute)
         Figures before;         ///< of q, the final route sagging at the start design
         std::vector<LoopIterationRecord> iterations;  ///< one record per pass
     };

@@ -1,6 +1,7 @@
 #ifndef FLEXROUTE_RESULT_ROUTEJSONREADER_H
 #define FLEXROUTE_RESULT_ROUTEJSONREADER_H
 
+#include <cstdint>
 #include <string>
 
 #include "flexroute/result/RouteResult.h"
@@ -9,8 +10,12 @@ namespace flexroute
 {
     /** \brief Reads route.json text in the layout of `flexroute-route/1` (docs/route.md) into a
         RouteResult, losing nothing writeRouteJson() writes: numbers exactly, null as +inf, the
-        `format` string as written (verifyRoute() judges it). Every key flexroute writes is required;
-        keys it does not know are ignored; `nominal` and `refined` may be absent (or null).
+        `format` string as written (verifyRoute() judges it). Every key of the contract
+        (shared/spec/route.md) is required; flexroute's extra keys (`nominal.bends`, `refined.status`,
+        `message`, `optimizer`, `objective`, `weights`, `before`, `iterations`, `stats.colliding_extractions`,
+        `route_nodes`, `exclusion_factor`) are optional and type-checked when present, so a file another
+        tool wrote with the contract's keys alone is read; keys it does not know are ignored; `nominal`
+        and `refined` may be absent (or null).
         Segments are read as written (no repair, no merging); see NominalResult::segments for the
         derived tangents. Geometry (segments, sample s, positions, tangents) must be finite; other
         numbers may be null; counts must be integers.
@@ -20,7 +25,12 @@ namespace flexroute
         the format `flexroute-route/2`, which this version does not read yet. */
     RouteResult readRouteJson(const std::string &text);
 
-    /** \brief readRouteJson() of the file \e path.
+    /** \brief The largest route file readRouteFile() reads: 64 MiB. flexroute's largest route.json
+        files are a few MiB (the engine bay's: 2.4 MiB); the JSON tree takes about 8 times the text. */
+    constexpr std::uint64_t kMaxRouteFileBytes = std::uint64_t(64) << 20;
+
+    /** \brief readRouteJson() of the file \e path, which must be a regular file (a FIFO or device is
+        refused without waiting on it) of at most kMaxRouteFileBytes.
         \throws InvalidArgument "<path>: ..." when the file cannot be read or readRouteJson() throws. */
     RouteResult readRouteFile(const std::string &path);
 }  // namespace flexroute

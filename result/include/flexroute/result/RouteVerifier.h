@@ -28,6 +28,13 @@ namespace flexroute
         int violations{0};
     };
 
+    /** \brief The most centre-line points verifyRoute() evaluates densely along a route (collision and
+        bounds every VerificationTolerances::sampleStep, the clearance integral of the cost): a longer
+        route is reported as not checked. A route.json within kMaxRouteFileBytes cannot hold the
+        samples (at most 1 mm apart) of a route that long; a route longer than its samples cover is
+        reported the same way, so the work stays proportional to the file. */
+    constexpr double kMaxDenseSamples = 1e7;
+
     /** \brief Tolerances of verifyRoute() (absolute, in mm or for unit vectors). */
     struct VerificationTolerances
     {

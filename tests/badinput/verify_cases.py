@@ -1,0 +1,171 @@
+#!/usr/bin/python3
+"""The bad-input corpus of `flexroute verify SCENARIO ROUTE.json` (issue 20, finding 13): doctored
+route.json files and route paths that are not route files.
+
+usage: verify_cases.py FLEXROUTE WORKDIR CASE    (CASE from CASES below; `list` prints them)
+
+Each case routes scenarios/wall-hole.yaml (0.3 s; refined cases scenarios/sag-contact.yaml) into
+WORKDIR/out, writes the doctored file (or makes the path), and runs verify with a time limit:
+the exit status (0 verified, 1 not verified, 2 unreadable input) and a substring of its output
+must be as listed, and verify must end within LIMIT seconds (a hang or unbounded work fails)."""
+import copy
+import json
+import os
+import shutil
+import subprocess
+import sys
+
+SOURCE_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+WALL_HOLE = os.path.join(SOURCE_DIR, "scenarios", "wall-hole.yaml")
+SAG_CONTACT = os.path.join(SOURCE_DIR, "scenarios", "sag-contact.yaml")
+LIMIT = 100.0 if os.environ.get("FLEXROUTE_SANITIZED") == "1" else 20.0
+
+# The keys of shared/spec/route.md; everything else flexroute writes is an extra.
+CONTRACT = {
+    "": {"format", "scenario", "status", "message", "nominal", "refined", "stats"},
+    "nominal": {"length", "cost", "min_bend_radius", "min_straight_length", "min_clearance", "segments", "samples"},
+    "refined": {"design", "length", "min_bend_radius", "min_clearance", "contact_energy", "feasible",
+                "feedback_iterations", "samples"},
+    "stats": {"strategy", "sweep", "heap_extractions", "heap_size", "roadmap_nodes", "edges_checked", "time"},
+}
+
+
+def contract_only(j):
+    out = {k: v for k, v in j.items() if k in CONTRACT[""]}
+    for part in ("nominal", "refined", "stats"):
+        if part in out:
+            out[part] = {k: v for k, v in out[part].items() if k in CONTRACT[part]}
+    return out
+
+
+def setter(path, value):
+    def change(j):
+        node = j
+        for key in path[:-1]:
+            node = node[key]
+        node[path[-1]] = value
+        return j
+    return change
+
+
+def deleter(path):
+    def change(j):
+        node = j
+        for key in path[:-1]:
+            node = node[key]
+        del node[path[-1]]
+        return j
+    return change
+
+
+def huge_last_segment(j):
+    # The last line ends at z = 1e9: finite, so the reader takes it; verify must not sample it densely.
+    last = j["nominal"]["segments"][-1]
+    last["end"] = [last["end"][0], last["end"][1], 1e9]
+    last["length"] = 1e9
+    j["nominal"]["length"] = 1e9 + j["nominal"]["length"]
+    return j
+
+
+def repeated_samples(j):
+    # The samples 600 times over (194,400, a 40 MB file): out of order; the work stays proportional to the file.
+    j["nominal"]["samples"] = j["nominal"]["samples"] * 600
+    return j
+
+
+# name: (scenario, change of the JSON or a special path maker, expected exit, expected substring)
+CASES = {
+    "cost-string": (WALL_HOLE, setter(["nominal", "cost"], "cheap"), 2, "nominal.cost: must be a number or null"),
+    "cost-null": (WALL_HOLE, setter(["nominal", "cost"], None), 1, "nominal.cost"),
+    "cost-wrong": (WALL_HOLE, lambda j: setter(["nominal", "cost"], j["nominal"]["cost"] * 0.5)(j), 1,
+                   "FAIL figures"),
+    "stats-missing": (WALL_HOLE, deleter(["stats"]), 2, "stats: missing"),
+    "stats-time-missing": (WALL_HOLE, deleter(["stats", "time"]), 2, "stats.time: missing"),
+    "scenario-wrong": (WALL_HOLE, setter(["scenario"], "three-tori"), 1, "scenario: is \"three-tori\""),
+    "format-wrong": (WALL_HOLE, setter(["format"], "flexroute-route/0"), 1, "format: is \"flexroute-route/0\""),
+    "status-no-route": (WALL_HOLE, setter(["status"], "no_route"), 1, "status: is \"no_route\""),
+    "bends-wrong": (WALL_HOLE, lambda j: setter(["nominal", "bends"], j["nominal"]["bends"] + 1)(j), 1,
+                    "nominal.bends"),
+    "length-wrong": (WALL_HOLE, lambda j: setter(["nominal", "length"], j["nominal"]["length"] + 1)(j), 1,
+                     "nominal.length"),
+    "min-clearance-null": (WALL_HOLE, setter(["nominal", "min_clearance"], None), 1, "nominal.min_clearance"),
+    "sample-clearance-wrong": (WALL_HOLE, setter(["nominal", "samples", 5, "clearance"], 1000.0), 1,
+                               "nominal.samples[5].clearance"),
+    "segment-end-1e9": (WALL_HOLE, huge_last_segment, 1, "not checked"),
+    "samples-repeated": (WALL_HOLE, repeated_samples, 1, "FAIL samples"),
+    "extras-stripped": (WALL_HOLE, contract_only, 0, "route verified"),
+    "extras-stripped-refined": (SAG_CONTACT, contract_only, 0, "route verified"),
+    "extra-wrong-type": (WALL_HOLE, setter(["nominal", "bends"], "three"), 2, "nominal.bends: must be an integer"),
+    "refined-feasible-lie": (SAG_CONTACT, lambda j: setter(["refined", "feasible"], not j["refined"]["feasible"])(j),
+                             1, "refined.feasible"),
+    "refined-energy-negative": (SAG_CONTACT, setter(["refined", "contact_energy"], -1.0), 1,
+                                "refined.contact_energy"),
+    "refined-feedback-too-many": (SAG_CONTACT, setter(["refined", "feedback_iterations"], 99), 1,
+                                  "refined.feedback_iterations"),
+    "refined-curvature-negative": (SAG_CONTACT, setter(["refined", "samples", 3, "curvature"], -0.5), 1,
+                                   "refined.samples[3].curvature"),
+    "refined-sample-gap": (SAG_CONTACT, lambda j: deleter(["refined", "samples", 4])(deleter(["refined", "samples", 4])(j)),
+                           1, "FAIL refined"),
+    "path-dev-zero": (WALL_HOLE, "/dev/zero", 2, "is a device, not a route file"),
+    "path-fifo": (WALL_HOLE, "fifo", 2, "is a FIFO, not a route file"),
+    "path-directory": (WALL_HOLE, "directory", 2, "is a directory, not a route file"),
+    "path-huge": (WALL_HOLE, "huge", 2, "a route file may hold"),
+    "path-missing": (WALL_HOLE, "missing", 2, "cannot open the route file"),
+}
+
+
+def fail(message):
+    print("FAIL: " + message)
+    sys.exit(1)
+
+
+def make_path(kind, workdir):
+    path = os.path.join(workdir, kind)
+    if kind == "fifo":
+        os.mkfifo(path)
+    elif kind == "directory":
+        os.makedirs(path)
+    elif kind == "huge":  # 65 MiB, sparse: one byte past the 64 MiB cap and then some
+        with open(path, "wb") as f:
+            f.write(b"{")
+            f.truncate(65 << 20)
+    return path
+
+
+def main():
+    flexroute, workdir, case = sys.argv[1], sys.argv[2], sys.argv[3]
+    if case == "list":
+        print(";".join(CASES))
+        return
+    scenario, change, expected, needle = CASES[case]
+    shutil.rmtree(workdir, ignore_errors=True)
+    os.makedirs(workdir)
+    out_dir = os.path.join(workdir, "out")
+    routed = subprocess.run([flexroute, "route", scenario, "-o", out_dir, "--quiet"], capture_output=True,
+                            text=True, timeout=300)
+    if routed.returncode != 0:
+        fail("route exited %d\n%s" % (routed.returncode, routed.stderr))
+    if isinstance(change, str):
+        path = change if change.startswith("/") else make_path(change, workdir)
+    else:
+        with open(os.path.join(out_dir, "route.json")) as f:
+            doctored = change(copy.deepcopy(json.load(f)))
+        path = os.path.join(workdir, "doctored.json")
+        with open(path, "w") as f:
+            json.dump(doctored, f, indent=1)
+    try:
+        result = subprocess.run([flexroute, "verify", scenario, path, "--quiet"], capture_output=True, text=True,
+                                timeout=LIMIT)
+    except subprocess.TimeoutExpired:
+        fail("%s: verify did not end within %g s" % (case, LIMIT))
+    output = result.stdout + result.stderr
+    print("%s: exit %d: %s" % (case, result.returncode, (output.strip().splitlines() or [""])[-1]))
+    if result.returncode != expected:
+        fail("%s: exit %d, expected %d\n%s" % (case, result.returncode, expected, output))
+    if needle not in output:
+        fail("%s: the output does not contain %r:\n%s" % (case, needle, output))
+    print("PASS")
+
+
+if __name__ == "__main__":
+    main()
