@@ -30,6 +30,16 @@ foreach(case IN ITEMS sigint-routing sigint-loop-route sigint-refinement sigterm
   set_tests_properties(cli.limits.${case} PROPERTIES TIMEOUT 300)
 endforeach()
 
+# The output directory (issue 20, findings 14-18; tests/cli/output_directory.py describes the cases):
+# bad -o values are exit 2 before any work, a full disk leaves the old result whole, reruns leave no
+# stale files, kill -9 at every step of the switch leaves one complete set, a concurrent run is refused.
+foreach(case IN ITEMS bad-dir disk-full stale kill concurrent)
+  add_test(NAME cli.output_directory.${case}
+    COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/output_directory.py $<TARGET_FILE:flexroute>
+            ${CMAKE_CURRENT_BINARY_DIR}/output-${case} ${case})
+  set_tests_properties(cli.output_directory.${case} PROPERTIES TIMEOUT 300)
+endforeach()
+
 # Fig. 7(a): the engine bay's AC hose under the length, clearance and segment-count priorities gives
 # three different routes with the expected ordering, each verified (tests/cli/engine_bay_priorities.py).
 if(TARGET flexroute)

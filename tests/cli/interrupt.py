@@ -158,7 +158,7 @@ def case_sigint_refinement(flexroute, workdir):
                 signal.SIGINT, "sigint-refinement (fresh directory)")
     existing = os.path.join(workdir, "existing")
     os.makedirs(existing)
-    with open(os.path.join(existing, "keep.txt"), "w") as f:
+    with open(os.path.join(existing, "route.json"), "w") as f:  # a file a run writes: DIR may be replaced
         f.write("written before the run\n")
     signal_case(flexroute, scenario, existing, [], r"\] refine: iteration 0", 1.0, signal.SIGINT,
                 "sigint-refinement (existing directory)")

@@ -219,9 +219,11 @@ namespace flexroute::cli
         Scenario scenario;
         std::shared_ptr<const World> world;
         RunLimits limits;
+        std::optional<OutputDirectory> directory;
         try
         {
             limits = readLimits(*variables);
+            directory.emplace((*variables)["output"].as<std::string>());
             const std::string path = (*variables)["scenario"].as<std::string>();
             progress.stage("reading", path);
             scenario = readScenario(path);
@@ -269,21 +271,28 @@ namespace flexroute::cli
         const RouteResult result =
             buildRouteResult(scenario, *world, outcome.router, loop, RunTimes{prepareWorld, progress.elapsed()});
 
-        OutputDirectory directory((*variables)["output"].as<std::string>());
-        directory.add("route.json", writeRouteJson(result));
+        directory->add("route.json", writeRouteJson(result));
         if (result.solved())
         {
             progress.stage("writing", "bend table, meshes, plots, viewer, report");
             for (auto &[name, contents] : engineerOutputs(scenario, *world, result))
-                directory.add(name, std::move(contents));
+                directory->add(name, std::move(contents));
         }
         if (outcome.loop && outcome.loop->refined)
         {
-            directory.add("clearance-profiles.csv", clearanceProfilesCsv(*outcome.loop));
-            directory.add("feedback-profiles.csv", feedbackProfilesCsv(*outcome.loop));
+            directory->add("clearance-profiles.csv", clearanceProfilesCsv(*outcome.loop));
+            directory->add("feedback-profiles.csv", feedbackProfilesCsv(*outcome.loop));
         }
-        directory.commit();
-        std::printf("%s -> %s/route.json\n", summaryLine(scenario, outcome).c_str(), directory.path().c_str());
+        try
+        {
+            directory->commit();
+        }
+        catch (const ScenarioError &error)
+        {
+            std::fprintf(stderr, "flexroute route: %s\n", error.what());
+            return kInvalidInput;
+        }
+        std::printf("%s -> %s/route.json\n", summaryLine(scenario, outcome).c_str(), directory->path().c_str());
         return result.solved() ? kSolved : kNoRoute;
     }
 }  // namespace flexroute::cli
