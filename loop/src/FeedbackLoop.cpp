@@ -190,6 +190,21 @@ namespace flexroute
             return refinement;
         }
 
+        /** A shape route.json can hold: at least two samples, every number finite (clearance and bend
+            radius may be +inf: no obstacle, straight). */
+        bool isFiniteShape(const RefinedShape &shape)
+        {
+            if (shape.samples.size() < 2 || !std::isfinite(shape.length) || std::isnan(shape.minBendRadius) ||
+                std::isnan(shape.minClearance) || !std::isfinite(shape.contactEnergy) ||
+                !std::isfinite(shape.lengthScale) || !std::isfinite(shape.twistStart) || !std::isfinite(shape.twistGoal))
+                return false;
+            for (const RefinedSample &sample : shape.samples)
+                if (!std::isfinite(sample.s) || !sample.position.allFinite() || !sample.tangent.allFinite() ||
+                    !std::isfinite(sample.curvature) || std::isnan(sample.clearance))
+                    return false;
+            return true;
+        }
+
         bool bendViolated(const RefinedShape &shape, double minBendRadius, double slack)
         {
             return !(shape.minBendRadius >= minBendRadius * (1.0 - slack));
@@ -308,6 +323,8 @@ namespace flexroute
                     return endCancelled("cancelled during refinement");
                 if (refinement.stop == StopReason::TimeLimit && !refinement.after.converged)
                     return endWithoutEquilibrium(std::move(routed), refinement, pass);
+                if (!isFiniteShape(refinement.after))
+                    return endWithoutFiniteShape(std::move(routed), refinement, pass);
                 preferAcceptableStart(refinement, pass);
                 recordRefinement(refinement, pass);
                 adopt(std::move(routed), refinement, pass.index);
@@ -459,6 +476,25 @@ namespace flexroute
                 if (!keepPrevious)
                     result_.router = std::move(routed);
                 return end(std::move(message));
+            }
+
+            /** The rod gave no finite equilibrium (extreme but legal input: gravity or mass near the
+                largest double, a stiffness near 0): the nominal route stands, or the previous pass. */
+            Next endWithoutFiniteShape(RouterResult routed, const Refinement &refinement, LoopIteration &pass)
+            {
+                pass.action = FeedbackAction::Stop;
+                result_.timings.refine += refinement.seconds;
+                pass.refineSeconds = refinement.seconds;
+                const std::string what = "refinement in pass " + std::to_string(pass.index) +
+                                         " found no finite equilibrium under gravity (the rod's positions or "
+                                         "figures overflow or are not numbers: check refinement.gravity and "
+                                         "component.material)";
+                if (result_.refined)
+                    return end(what + "; the previous pass stands");
+                result_.router = std::move(routed);
+                result_.finalWeights = weights_;
+                result_.status = LoopStatus::NominalOnly;
+                return end(what + ": nominal route only");
             }
 
             Next endNominalOnly(RouterResult routed, LoopIteration &pass)

@@ -3,7 +3,8 @@
 # Runs `flexroute route SCENARIO -o WORK_DIR/out` (TIME_LIMIT s, default 5) in a fresh WORK_DIR and checks the exit
 # status, that the message contains EXPECTED_MESSAGE (stderr for exit 2, stdout + stderr otherwise),
 # that exit 2 leaves no output directory content at all, and that no run leaves a partial file; then that
-# `flexroute validate SCENARIO` agrees (exit 2 with the same message, or exit 0).
+# `flexroute validate SCENARIO` agrees (exit 2 with the same message, or exit 0) and that a solved route
+# passes `flexroute verify`.
 foreach(var FLEXROUTE SCENARIO EXPECTED_EXIT EXPECTED_MESSAGE WORK_DIR)
   if(NOT DEFINED ${var})
     message(FATAL_ERROR "RunBadInput.cmake: -D${var}= is required")
@@ -51,6 +52,18 @@ foreach(file IN LISTS written)
 endforeach()
 if(NOT EXPECTED_EXIT STREQUAL "2" AND status MATCHES "^[01]$" AND NOT EXISTS ${out_dir}/route.json)
   string(APPEND problems "no route.json written for exit ${status}\n")
+endif()
+# A solved case's route must pass `flexroute verify` (every solved bad input is still a correct route).
+if(status STREQUAL "0" AND EXISTS ${out_dir}/route.json)
+  execute_process(
+    COMMAND ${FLEXROUTE} verify ${SCENARIO} ${out_dir}/route.json --quiet
+    RESULT_VARIABLE verify_status
+    OUTPUT_VARIABLE verify_out
+    ERROR_VARIABLE verify_err
+    TIMEOUT ${TIME_LIMIT})
+  if(NOT verify_status STREQUAL "0")
+    string(APPEND problems "the solved route does not verify (exit '${verify_status}'):\n${verify_out}${verify_err}\n")
+  endif()
 endif()
 # `validate` runs every check `route` makes before work starts: it must agree (exit 2 with the same
 # message for invalid input, exit 0 for anything route accepts).

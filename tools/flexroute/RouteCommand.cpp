@@ -178,6 +178,14 @@ namespace flexroute::cli
             return outcome;
         }
 
+        /** The scenario asks for refinement, the route was found, but no refined shape is reported
+            (the message says why: out of time, no finite equilibrium, over the memory cap). */
+        bool refinementRequestedButAbsent(const Scenario &scenario, const RoutingOutcome &outcome)
+        {
+            return outcome.loop && outcome.router.solved() && !outcome.loop->refined && scenario.refinement &&
+                   scenario.refinement->enabled;
+        }
+
         std::string summaryLine(const Scenario &scenario, const RoutingOutcome &outcome)
         {
             const RouterResult &result = outcome.router;
@@ -292,6 +300,8 @@ namespace flexroute::cli
             std::fprintf(stderr, "flexroute route: %s\n", error.what());
             return kInvalidInput;
         }
+        if (refinementRequestedButAbsent(scenario, outcome))
+            std::fprintf(stderr, "flexroute route: note: %s\n", result.message.c_str());
         std::printf("%s -> %s/route.json\n", summaryLine(scenario, outcome).c_str(), directory->path().c_str());
         return result.solved() ? kSolved : kNoRoute;
     }
