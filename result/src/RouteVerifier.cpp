@@ -370,13 +370,7 @@ namespace flexroute
                 const auto runs = straightRuns();
                 report_.minStraightLength = kInfinity;
                 if (report_.arcCount == 0)
-                {
-                    if (runs.front().second < 0.5 * lmin - tol_.position)
-                        out_.fail("straight runs", "s=0", runs.front().second, 0.5 * lmin,
-                                  "the only straight run is " + general(runs.front().second) + " mm, required >= l_min/2 = " +
-                                      general(0.5 * lmin));
-                    return;
-                }
+                    return;  // a bend-free route has no straight-run rule (Route::checkManufacturing, Steering)
                 for (std::size_t k = 0; k < runs.size(); ++k)
                 {
                     const bool end = k == 0 || k + 1 == runs.size();

@@ -65,6 +65,22 @@ TEST(VerifyRoute, CorrectHandMadeRoutePasses)
     EXPECT_NEAR(report.minClearance, brute, 1e-3);
 }
 
+TEST(VerifyRoute, BendFreeRouteShorterThanHalfTheMinimumStraightPasses)
+{
+    // As Route::checkManufacturing and the steering: the straight-run rule binds only around bends, so a
+    // straight port-to-port route of 100 mm obeys l_min = 1000 (found by the mutation fuzzer: the router
+    // solved open-box with min_straight_length 10e5 and verify refused its straight route).
+    Scenario scenario = test::threeBendScenario();
+    scenario.component.minStraightLength = 1000.0;
+    scenario.goal = Pose::make(Eigen::Vector3d(100, 0, 0), Eigen::Vector3d::UnitX());
+    const auto world = World::build(scenario);
+    Route straight;
+    straight.append(ConstructionSegment::line(Eigen::Vector3d::Zero(), Eigen::Vector3d::UnitX(), 100.0));
+    const VerificationReport report = verifyRoute(scenario, *world, test::routeResult(straight, scenario, *world));
+    EXPECT_TRUE(report.ok()) << report.text();
+    EXPECT_EQ(report.arcCount, 0);
+}
+
 TEST(VerifyRoute, MovedPortIsCaught)
 {
     Fixture f;
