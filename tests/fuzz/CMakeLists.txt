@@ -13,3 +13,10 @@ foreach(fuzzer scenario_reader_fuzzer mesh_loader_fuzzer)
   target_link_options(${fuzzer} PRIVATE -fsanitize=fuzzer,address)
   flexroute_compile_options(${fuzzer})
 endforeach()
+
+# route.json as `flexroute verify` reads and checks it (the seeds: corpus/route, make_route_seeds.py).
+add_executable(route_json_fuzzer route_json_fuzzer.cpp)
+target_link_libraries(route_json_fuzzer PRIVATE flexroute::result)
+target_compile_options(route_json_fuzzer PRIVATE -fsanitize=fuzzer,address -fno-omit-frame-pointer)
+target_link_options(route_json_fuzzer PRIVATE -fsanitize=fuzzer,address)
+flexroute_compile_options(route_json_fuzzer)

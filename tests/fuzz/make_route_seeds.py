@@ -1,0 +1,76 @@
+#!/usr/bin/python3
+"""Writes the seed corpus of route_json_fuzzer (tests/fuzz/corpus/route) from real route.json files:
+the fuzzer's scenario (RouteFuzzScenario.h) routed by the flexroute CLI in several ways, each file
+re-serialised compactly (no indent, so that it fits the fuzzer's 64 KiB inputs), plus a copy with the
+contract's keys only.
+
+usage: make_route_seeds.py FLEXROUTE [OUT_DIR]   (default OUT_DIR: corpus/route beside this script)"""
+import json
+import os
+import re
+import subprocess
+import sys
+import tempfile
+
+HERE = os.path.dirname(os.path.abspath(__file__))
+
+
+def scenario_text():
+    with open(os.path.join(HERE, "RouteFuzzScenario.h")) as f:
+        return re.search(r'R"\((.*?)\)"', f.read(), re.S).group(1)
+
+
+RUNS = {
+    "refined": [],
+    "nominal": ["--nominal-only"],
+    "nominal-coarse": ["--nominal-only", "--grid-spacing", "20"],
+    "no-route": ["--nominal-only", "--grid-spacing", "200"],
+}
+
+
+CONTRACT = {
+    "": {"format", "scenario", "status", "message", "nominal", "refined", "stats"},
+    "nominal": {"length", "cost", "min_bend_radius", "min_straight_length", "min_clearance", "segments", "samples"},
+    "refined": {"design", "length", "min_bend_radius", "min_clearance", "contact_energy", "feasible",
+                "feedback_iterations", "samples"},
+    "stats": {"strategy", "sweep", "heap_extractions", "heap_size", "roadmap_nodes", "edges_checked", "time"},
+}
+
+
+def contract_only(route):
+    out = {k: v for k, v in route.items() if k in CONTRACT[""]}
+    for part in ("nominal", "refined", "stats"):
+        if part in out:
+            out[part] = {k: v for k, v in out[part].items() if k in CONTRACT[part]}
+    return out
+
+
+def main():
+    flexroute = sys.argv[1]
+    out = sys.argv[2] if len(sys.argv) > 2 else os.path.join(HERE, "corpus", "route")
+    os.makedirs(out, exist_ok=True)
+    with tempfile.TemporaryDirectory() as work:
+        scenario = os.path.join(work, "route-fuzz.yaml")
+        with open(scenario, "w") as f:
+            f.write(scenario_text())
+        for name, options in RUNS.items():
+            result = subprocess.run([flexroute, "route", scenario, "-o", os.path.join(work, name), "--quiet"] + options,
+                                    capture_output=True, text=True)
+            if result.returncode not in (0, 1):
+                sys.exit("%s: exit %d\n%s" % (name, result.returncode, result.stderr))
+            with open(os.path.join(work, name, "route.json")) as f:
+                route = json.load(f)
+            route["stats"]["time"] = {k: 0.0 for k in route["stats"]["time"]}  # deterministic seeds
+            for iteration in route.get("refined", {}).get("iterations", []):
+                iteration["time"] = {k: 0.0 for k in iteration["time"]}
+            text = json.dumps(route, separators=(",", ":"), sort_keys=True)
+            with open(os.path.join(out, name + ".json"), "w") as f:
+                f.write(text)
+            print("%s: exit %d, %d bytes" % (name, result.returncode, len(text)))
+            if name == "refined":  # what another tool may write: the contract's keys only
+                with open(os.path.join(out, "refined-contract-only.json"), "w") as f:
+                    f.write(json.dumps(contract_only(route), separators=(",", ":"), sort_keys=True))
+
+
+if __name__ == "__main__":
+    main()
