@@ -17,6 +17,14 @@ target_compile_definitions(test_badinput PRIVATE
 flexroute_compile_options(test_badinput)
 gtest_discover_tests(test_badinput DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The mutation fuzzer over the library scenarios (MutationFuzzTest.cpp): a fixed budget of mutants per
+# scenario through validate's checks, the first few accepted ones routed and verified.
+add_executable(test_mutation MutationFuzzTest.cpp)
+target_link_libraries(test_mutation PRIVATE flexroute::result GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_mutation PRIVATE FLEXROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+flexroute_compile_options(test_mutation)
+gtest_discover_tests(test_mutation DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS badinput)
+
 if(TARGET flexroute)
   set(time_limit 5)
   if(FLEXROUTE_SANITIZE)
@@ -90,6 +98,9 @@ if(TARGET flexroute)
     add_test(NAME badinput.verify.${case}
       COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verify_cases.py $<TARGET_FILE:flexroute>
               ${CMAKE_CURRENT_BINARY_DIR}/verify/${case} ${case})
-    set_tests_properties(badinput.verify.${case} PROPERTIES TIMEOUT 120 LABELS badinput)
+    set_tests_properties(badinput.verify.${case} PROPERTIES TIMEOUT 300 LABELS badinput)
+    if(FLEXROUTE_SANITIZE)  # verify_cases.py then allows 100 s instead of 20 s
+      set_tests_properties(badinput.verify.${case} PROPERTIES ENVIRONMENT FLEXROUTE_SANITIZED=1)
+    endif()
   endforeach()
 endif()
