@@ -7,6 +7,7 @@
 #include <limits>
 #include <memory>
 
+#include "flexroute/common/Errors.h"
 #include "flexroute/common/StopToken.h"
 #include "flexroute/planners/NominalRouter.h"
 #include "flexroute/planners/RouteRequest.h"
@@ -48,6 +49,20 @@ namespace flexroute
                 return "refinement disabled (refinement.enabled: false): nominal route only";
             if (!scenario.component.material)
                 return "refinement needs component.material (bending stiffness, mass per length): nominal route only";
+            try
+            {
+                // The stiffnesses the rod derives (GA from EI and GJ, say) must exist: GJ >= 2^53 EI gives
+                // Poisson's ratio -1 exactly, and the rod could not be built after routing.
+                const RodProperties rod = rodPropertiesOf(scenario.component);
+                rod.validate();
+                (void)rod.effectiveAxialStiffness();
+                (void)rod.effectiveShearStiffness();
+            }
+            catch (const InvalidArgument &error)
+            {
+                return std::string("refinement cannot build the rod of component.material (") + error.what() +
+                       "): nominal route only";
+            }
             const std::size_t memory =
                 refinementMemoryEstimate(scenario.refinement->elements, options.refiner.archiveSize);
             if (memory > options.refineMemoryLimit)

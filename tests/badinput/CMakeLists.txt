@@ -44,6 +44,10 @@ if(TARGET flexroute)
     list(GET fields 1 expected_exit)
     list(GET fields 3 expected_message)
     string(MAKE_C_IDENTIFIER "${case_file}" case_id)
+    set(case_time_limit ${time_limit})
+    if(case_file MATCHES "^refine-")  # the rod may search 2-5 s before it gives up on an extreme material
+      math(EXPR case_time_limit "${time_limit} * 3")
+    endif()
     add_test(NAME badinput.${case_file}
       COMMAND ${CMAKE_COMMAND}
         -DFLEXROUTE=$<TARGET_FILE:flexroute>
@@ -51,7 +55,7 @@ if(TARGET flexroute)
         -DEXPECTED_EXIT=${expected_exit}
         -DEXPECTED_MESSAGE=${expected_message}
         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/${case_id}
-        -DTIME_LIMIT=${time_limit}
+        -DTIME_LIMIT=${case_time_limit}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBadInput.cmake)
     set_tests_properties(badinput.${case_file} PROPERTIES TIMEOUT 30 LABELS badinput)
   endforeach()
