@@ -111,6 +111,8 @@ CASES = {
     "path-directory": (WALL_HOLE, "directory", 2, "is a directory, not a route file"),
     "path-huge": (WALL_HOLE, "huge", 2, "a route file may hold"),
     "path-missing": (WALL_HOLE, "missing", 2, "cannot open the route file"),
+    "path-deep": (WALL_HOLE, "deep", 2, "nests arrays and objects deeper than 32 levels"),
+    "path-many-values": (WALL_HOLE, "many-values", 2, "holds more than 4000000 JSON values"),
 }
 
 
@@ -129,6 +131,12 @@ def make_path(kind, workdir):
         with open(path, "wb") as f:
             f.write(b"{")
             f.truncate(65 << 20)
+    elif kind == "deep":  # 40 MB of brackets: 20 s and 1.5 GB in the JSON parser before the depth cap
+        with open(path, "w") as f:
+            f.write("[" * 20000000 + "]" * 20000000)
+    elif kind == "many-values":  # 60 MB of `0,`: 19 s and 1.1 GB before the value cap
+        with open(path, "w") as f:
+            f.write('{"format": "flexroute-route/1", "x": [' + "0," * 30000000 + "0]}")
     return path
 
 

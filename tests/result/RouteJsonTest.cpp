@@ -481,3 +481,33 @@ TEST(RouteJsonReader, RouteFileMustBeASmallRegularFile)
         << errorOf(huge);
     std::filesystem::remove_all(dir);
 }
+
+TEST(RouteJsonReader, DeepOrHugeJsonIsRefusedBeforeItIsParsed)
+{
+    const auto errorOf = [](const std::string &text) {
+        try
+        {
+            readRouteJson(text);
+        }
+        catch (const InvalidArgument &error)
+        {
+            return std::string(error.what());
+        }
+        return std::string();
+    };
+    // A real route.json nests 5 deep and passes the pre-scan (it reads); one level past the cap does not.
+    const std::string good = writeRouteJson(test::routeResult(test::threeBendRoute(), scenario(), world()));
+    EXPECT_EQ(errorOf(good), "");
+    const std::string deep = std::string(kMaxRouteJsonDepth + 1, '[') + std::string(kMaxRouteJsonDepth + 1, ']');
+    EXPECT_EQ(errorOf(deep), "nests arrays and objects deeper than 32 levels (at byte 32); route.json nests 5 deep");
+    EXPECT_NE(errorOf(std::string(kMaxRouteJsonDepth, '[') + std::string(kMaxRouteJsonDepth, ']')).find("not a JSON object"),
+              std::string::npos);
+    // Brackets and separators inside strings are text, not structure.
+    EXPECT_EQ(errorOf("{\"x\": \"" + std::string(100, '[') + "\\\"" + std::string(100, '{') + "\"}").find("deeper"),
+              std::string::npos);
+    std::string many = "[";
+    for (std::size_t i = 0; i < kMaxRouteJsonValues + 1; ++i)
+        many += "0,";
+    many += "0]";
+    EXPECT_NE(errorOf(many).find("holds more than 4000000 JSON values"), std::string::npos);
+}

@@ -1,6 +1,7 @@
 #ifndef FLEXROUTE_RESULT_ROUTEJSONREADER_H
 #define FLEXROUTE_RESULT_ROUTEJSONREADER_H
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
@@ -22,12 +23,22 @@ namespace flexroute
         \throws InvalidArgument naming the key path (e.g. `nominal.segments[3].radius: missing`,
         `stats.heap_size: must be a non-negative integer, got -1`) when the text is not JSON, a key is
         missing or of the wrong type, or `status` / `stats.strategy` is not a known word; and for
-        the format `flexroute-route/2`, which this version does not read yet. */
+        the format `flexroute-route/2`, which this version does not read yet; and when the text nests
+        deeper than kMaxRouteJsonDepth or holds more than kMaxRouteJsonValues values. */
     RouteResult readRouteJson(const std::string &text);
 
     /** \brief The largest route file readRouteFile() reads: 64 MiB. flexroute's largest route.json
         files are a few MiB (the engine bay's: 2.4 MiB); the JSON tree takes about 8 times the text. */
     constexpr std::uint64_t kMaxRouteFileBytes = std::uint64_t(64) << 20;
+
+    /** \brief The deepest nesting of arrays and objects readRouteJson() parses: 32 (route.json itself
+        nests 5 deep). Counted by a pre-scan of the text before any JSON node is built. */
+    constexpr int kMaxRouteJsonDepth = 32;
+
+    /** \brief The most JSON values (about: openings and separators) readRouteJson() parses: 4,000,000,
+        counted by the same pre-scan. The engine bay's route.json holds about 0.3 M; parsing takes about
+        0.6 us and 36 bytes per value, so 60 MB of `0,` took 19 s and 1.1 GB before the cap. */
+    constexpr std::size_t kMaxRouteJsonValues = 4000000;
 
     /** \brief readRouteJson() of the file \e path, which must be a regular file (a FIFO or device is
         refused without waiting on it) of at most kMaxRouteFileBytes.
