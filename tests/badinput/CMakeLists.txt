@@ -17,6 +17,14 @@ target_compile_definitions(test_badinput PRIVATE
 flexroute_compile_options(test_badinput)
 gtest_discover_tests(test_badinput DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 
+# The mutation fuzzer over the library scenarios (MutationFuzzTest.cpp): a fixed budget of mutants per
+# scenario through validate's checks, the first few accepted ones routed and verified.
+add_executable(test_mutation MutationFuzzTest.cpp)
+target_link_libraries(test_mutation PRIVATE flexroute::result GTest::gtest GTest::gtest_main)
+target_compile_definitions(test_mutation PRIVATE FLEXROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+flexroute_compile_options(test_mutation)
+gtest_discover_tests(test_mutation DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS badinput)
+
 if(TARGET flexroute)
   set(time_limit 5)
   if(FLEXROUTE_SANITIZE)
@@ -36,6 +44,10 @@ if(TARGET flexroute)
     list(GET fields 1 expected_exit)
     list(GET fields 3 expected_message)
     string(MAKE_C_IDENTIFIER "${case_file}" case_id)
+    set(case_time_limit ${time_limit})
+    if(case_file MATCHES "^refine-")  # the rod may search 2-5 s before it gives up on an extreme material
+      math(EXPR case_time_limit "${time_limit} * 3")
+    endif()
     add_test(NAME badinput.${case_file}
       COMMAND ${CMAKE_COMMAND}
         -DFLEXROUTE=$<TARGET_FILE:flexroute>
@@ -43,7 +55,7 @@ if(TARGET flexroute)
         -DEXPECTED_EXIT=${expected_exit}
         -DEXPECTED_MESSAGE=${expected_message}
         -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/work/${case_id}
-        -DTIME_LIMIT=${time_limit}
+        -DTIME_LIMIT=${case_time_limit}
         -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBadInput.cmake)
     set_tests_properties(badinput.${case_file} PROPERTIES TIMEOUT 30 LABELS badinput)
   endforeach()
@@ -74,5 +86,25 @@ if(TARGET flexroute)
         -P ${CMAKE_CURRENT_SOURCE_DIR}/RunBadInput.cmake)
     set_tests_properties(badinput.generated.${case_file} PROPERTIES TIMEOUT 30 LABELS badinput
                          FIXTURES_REQUIRED badinput_generated)
+  endforeach()
+endif()
+
+# The bad-input corpus of `flexroute verify` (tests/badinput/verify_cases.py): doctored route.json files
+# and route paths that are not files, each with its exit status and message (issue 20, finding 13).
+if(TARGET flexroute)
+  execute_process(COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verify_cases.py - - list
+                  OUTPUT_VARIABLE verify_cases OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE listed)
+  if(NOT listed EQUAL 0)
+    message(FATAL_ERROR "tests/badinput/verify_cases.py list failed")
+  endif()
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/verify_cases.py)
+  foreach(case IN LISTS verify_cases)
+    add_test(NAME badinput.verify.${case}
+      COMMAND /usr/bin/python3 ${CMAKE_CURRENT_SOURCE_DIR}/verify_cases.py $<TARGET_FILE:flexroute>
+              ${CMAKE_CURRENT_BINARY_DIR}/verify/${case} ${case})
+    set_tests_properties(badinput.verify.${case} PROPERTIES TIMEOUT 300 LABELS badinput)
+    if(FLEXROUTE_SANITIZE)  # verify_cases.py then allows 100 s instead of 20 s
+      set_tests_properties(badinput.verify.${case} PROPERTIES ENVIRONMENT FLEXROUTE_SANITIZED=1)
+    endif()
   endforeach()
 endif()

@@ -159,7 +159,7 @@ def case_sigint_refinement(flexroute, workdir):
                 signal.SIGINT, "sigint-refinement (fresh directory)")
     existing = os.path.join(workdir, "existing")
     os.makedirs(existing)
-    with open(os.path.join(existing, "keep.txt"), "w") as f:
+    with open(os.path.join(existing, "route.json"), "w") as f:  # a file a run writes: DIR may be replaced
         f.write("written before the run\n")
     signal_case(flexroute, scenario, existing, [], r"\] refine: iteration 0", 0.5, signal.SIGINT,
                 "sigint-refinement (existing directory)")
@@ -248,6 +248,8 @@ def case_bad_options(flexroute, workdir):
              (["--refine-time-limit", "nan"], "--refine-time-limit"),
              # A routing override out of the router's range is named by its option, not the file's key.
              (["--grid-spacing", "0"], "command line: --grid-spacing: must be finite and > 0"),
+             (["--grid-spacing", "nan"], "command line: --grid-spacing: must be finite and > 0, got nan"),
+             (["--grid-spacing", "1e-9"], "command line: --grid-spacing: grid spacing 1e-09 gives"),
              (["--direction-resolution", "17"], "command line: --direction-resolution: must be in [1, 16]"),
              (["--weight-segments", "-1"], "command line: --weight-segments: must be finite, >= 0 and <= 1e+12"),
              (["--weight-length", "1e308"], "command line: --weight-length: must be finite, >= 0 and <= 1e+12")]

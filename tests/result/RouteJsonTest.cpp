@@ -6,6 +6,7 @@
 #include <filesystem>
 #include <fstream>
 #include <functional>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include <nlohmann/json.hpp>
@@ -77,7 +78,7 @@ namespace
         refined.message = "the feedback budget ran out";
         refined.optimizer = "nelder-mead";
         refined.objective = kInfinity;
-        refined.weights = {0.75, 0.5, 0.0, 1.125};
+        refined.weights = LoopWeights{0.75, 0.5, 0.0, 1.125};
         refined.before = {374.5, 35.0, -0.5, 12.5, false};
         refined.iterations = {iterationRecord(0), iterationRecord(1)};
         component.refined = refined;
@@ -207,7 +208,8 @@ TEST(RouteJson, ReadingGivesEveryWrittenValueBack)
     EXPECT_EQ(r.message, "the feedback budget ran out");
     EXPECT_EQ(r.optimizer, "nelder-mead");
     EXPECT_TRUE(std::isinf(r.objective));
-    EXPECT_EQ(r.weights.bend, 1.125);
+    ASSERT_TRUE(r.weights);
+    EXPECT_EQ(r.weights->bend, 1.125);
     EXPECT_EQ(r.before.minClearance, -0.5);
     EXPECT_EQ(r.before.contactEnergy, 12.5);
     EXPECT_FALSE(r.before.feasible);
@@ -425,7 +427,7 @@ TEST(RouteJsonReader, FileErrorsNameThePath)
     }
     catch (const InvalidArgument &error)
     {
-        EXPECT_EQ(std::string(error.what()), missing + ": cannot open the route file");
+        EXPECT_EQ(std::string(error.what()), missing + ": cannot open the route file: No such file or directory");
     }
     const std::string broken = (dir / "route.json").string();
     nlohmann::json j = written(test::routeResult(test::threeBendRoute(), scenario(), world()));
@@ -459,4 +461,88 @@ TEST(RouteJsonWriter, RefusesWhatFormat1CannotHold)
     RouteResult disagreeing = fullResult();
     disagreeing.components.front().status = ResultStatus::NoRoute;
     EXPECT_THROW(writeRouteJson(disagreeing), InvalidArgument);
+}
+
+TEST(RouteJsonReader, ContractKeysAloneAreEnough)
+{
+    // shared/spec/route.md: another tool may write the contract's keys only; flexroute's extras are optional.
+    nlohmann::json j = written(fullResult());
+    j["nominal"].erase("bends");
+    for (const char *extra : {"status", "message", "optimizer", "objective", "weights", "before", "iterations"})
+        j["refined"].erase(extra);
+    for (const char *extra : {"colliding_extractions", "route_nodes", "exclusion_factor"})
+        j["stats"].erase(extra);
+    const RouteResult read = readRouteJson(j.dump());
+    const ComponentResult &component = read.components.front();
+    EXPECT_FALSE(component.nominal->bends);
+    ASSERT_TRUE(component.refined);
+    EXPECT_FALSE(component.refined->weights);
+    EXPECT_TRUE(component.refined->iterations.empty());
+    EXPECT_EQ(component.stats.routeNodes, 0u);
+    // An extra that is present is still type-checked.
+    j["refined"]["weights"] = "heavy";
+    EXPECT_NE(readError(j).find("refined.weights: must be an object"), std::string::npos) << readError(j);
+}
+
+TEST(RouteJsonReader, RouteFileMustBeASmallRegularFile)
+{
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("flexroute-routefile-" + std::to_string(::getpid()));
+    std::filesystem::remove_all(dir);
+    std::filesystem::create_directories(dir);
+    const auto errorOf = [](const std::string &path) {
+        try
+        {
+            readRouteFile(path);
+        }
+        catch (const InvalidArgument &error)
+        {
+            return std::string(error.what());
+        }
+        return std::string();
+    };
+    const std::string fifo = (dir / "fifo").string();
+    ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
+    EXPECT_EQ(errorOf(fifo), fifo + ": is a FIFO, not a route file");  // refused, not waited on
+    EXPECT_EQ(errorOf(dir.string()), dir.string() + ": is a directory, not a route file");
+    EXPECT_EQ(errorOf("/dev/zero"), "/dev/zero: is a device, not a route file");
+    const std::string huge = (dir / "huge.json").string();
+    {
+        std::ofstream out(huge);
+        out << "{";
+    }
+    std::filesystem::resize_file(huge, kMaxRouteFileBytes + 1);  // sparse: nothing is read
+    EXPECT_NE(errorOf(huge).find("is 67108865 bytes, more than the 67108864 bytes (64 MiB)"), std::string::npos)
+        << errorOf(huge);
+    std::filesystem::remove_all(dir);
+}
+
+TEST(RouteJsonReader, DeepOrHugeJsonIsRefusedBeforeItIsParsed)
+{
+    const auto errorOf = [](const std::string &text) {
+        try
+        {
+            readRouteJson(text);
+        }
+        catch (const InvalidArgument &error)
+        {
+            return std::string(error.what());
+        }
+        return std::string();
+    };
+    // A real route.json nests 5 deep and passes the pre-scan (it reads); one level past the cap does not.
+    const std::string good = writeRouteJson(test::routeResult(test::threeBendRoute(), scenario(), world()));
+    EXPECT_EQ(errorOf(good), "");
+    const std::string deep = std::string(kMaxRouteJsonDepth + 1, '[') + std::string(kMaxRouteJsonDepth + 1, ']');
+    EXPECT_EQ(errorOf(deep), "nests arrays and objects deeper than 32 levels (at byte 32); route.json nests 5 deep");
+    EXPECT_NE(errorOf(std::string(kMaxRouteJsonDepth, '[') + std::string(kMaxRouteJsonDepth, ']')).find("not a JSON object"),
+              std::string::npos);
+    // Brackets and separators inside strings are text, not structure.
+    EXPECT_EQ(errorOf("{\"x\": \"" + std::string(100, '[') + "\\\"" + std::string(100, '{') + "\"}").find("deeper"),
+              std::string::npos);
+    std::string many = "[";
+    for (std::size_t i = 0; i < kMaxRouteJsonValues + 1; ++i)
+        many += "0,";
+    many += "0]";
+    EXPECT_NE(errorOf(many).find("holds more than 4000000 JSON values"), std::string::npos);
 }

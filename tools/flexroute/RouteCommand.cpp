@@ -11,6 +11,7 @@
 #include "Options.h"
 #include "OutputDirectory.h"
 #include "Progress.h"
+#include "RoutingChecks.h"
 #include "flexroute/common/Errors.h"
 #include "flexroute/loop/FeedbackLoop.h"
 #include "flexroute/outputs/ClearanceProfiles.h"
@@ -80,41 +81,6 @@ namespace flexroute::cli
                  "concurrency, at most 8); results do not depend on it")  //
                 ("quiet,q", po::bool_switch(), "no progress on stderr");
             return options;
-        }
-
-        /** The command-line option that overrides the routing setting \e key ("weights.length" ->
-            "weight-length", "grid_spacing" -> "grid-spacing"); see applyOverrides. */
-        std::string overrideOption(const std::string &key)
-        {
-            std::string option = key.rfind("weights.", 0) == 0 ? "weight-" + key.substr(8) : key;
-            std::replace(option.begin(), option.end(), '_', '-');
-            return option;
-        }
-
-        /** The router's own range checks, reported like every other scenario error: a setting the
-            command line gave by its option, one from the file by its key path (file, key, problem). */
-        void checkRoutingSettings(const po::variables_map &variables, const Scenario &scenario)
-        {
-            try
-            {
-                validateRoutingSettings(scenario);
-                RouteRequest::fromScenario(scenario).validate();
-            }
-            catch (const ScenarioError &error)
-            {
-                const std::string routing = "routing.";
-                if (error.keyPath().rfind(routing, 0) == 0)
-                {
-                    const std::string option = overrideOption(error.keyPath().substr(routing.size()));
-                    if (variables.count(option))
-                        throw ScenarioError("command line", "--" + option, error.problem());
-                }
-                throw;
-            }
-            catch (const InvalidArgument &error)
-            {
-                throw ScenarioError(scenario.sourceFile, "routing", error.what());
-            }
         }
 
         /** The --threads and --refine-time-limit values. \throws ScenarioError naming the option. */
@@ -215,6 +181,14 @@ namespace flexroute::cli
             return outcome;
         }
 
+        /** The scenario asks for refinement, the route was found, but no refined shape is reported
+            (the message says why: out of time, no finite equilibrium, over the memory cap). */
+        bool refinementRequestedButAbsent(const Scenario &scenario, const RoutingOutcome &outcome)
+        {
+            return outcome.loop && outcome.router.solved() && !outcome.loop->refined && scenario.refinement &&
+                   scenario.refinement->enabled;
+        }
+
         std::string summaryLine(const Scenario &scenario, const RoutingOutcome &outcome)
         {
             const RouterResult &result = outcome.router;
@@ -256,19 +230,22 @@ namespace flexroute::cli
         Scenario scenario;
         std::shared_ptr<const World> world;
         RunLimits limits;
+        std::optional<OutputDirectory> directory;
         try
         {
             limits = readLimits(*variables);
+            directory.emplace((*variables)["output"].as<std::string>());
             const std::string path = (*variables)["scenario"].as<std::string>();
             progress.stage("reading", path);
             scenario = readScenario(path);
             applyOverrides(*variables, scenario);
-            checkRoutingSettings(*variables, scenario);
+            checkRoutingSettings(&*variables, scenario);
             WorldOptions worldOptions;
             worldOptions.threads = limits.threads;
             world = World::build(
                 scenario, worldOptions, [&](const std::string &stage, double done) { progress.fraction(stage, done); },
                 StopToken(&interrupted));
+            checkRoutingGrid(&*variables, scenario, *world);
         }
         catch (const Cancelled &)
         {
@@ -305,21 +282,30 @@ namespace flexroute::cli
         const RouteResult result =
             buildRouteResult(scenario, *world, outcome.router, loop, RunTimes{prepareWorld, progress.elapsed()});
 
-        OutputDirectory directory((*variables)["output"].as<std::string>());
-        directory.add("route.json", writeRouteJson(result));
+        directory->add("route.json", writeRouteJson(result));
         if (result.solved())
         {
             progress.stage("writing", "bend table, meshes, plots, viewer, report");
             for (auto &[name, contents] : engineerOutputs(scenario, *world, result))
-                directory.add(name, std::move(contents));
+                directory->add(name, std::move(contents));
         }
         if (outcome.loop && outcome.loop->refined)
         {
-            directory.add("clearance-profiles.csv", clearanceProfilesCsv(*outcome.loop));
-            directory.add("feedback-profiles.csv", feedbackProfilesCsv(*outcome.loop));
+            directory->add("clearance-profiles.csv", clearanceProfilesCsv(*outcome.loop));
+            directory->add("feedback-profiles.csv", feedbackProfilesCsv(*outcome.loop));
         }
-        directory.commit();
-        std::printf("%s -> %s/route.json\n", summaryLine(scenario, outcome).c_str(), directory.path().c_str());
+        try
+        {
+            directory->commit();
+        }
+        catch (const ScenarioError &error)
+        {
+            std::fprintf(stderr, "flexroute route: %s\n", error.what());
+            return kInvalidInput;
+        }
+        if (refinementRequestedButAbsent(scenario, outcome))
+            std::fprintf(stderr, "flexroute route: note: %s\n", result.message.c_str());
+        std::printf("%s -> %s/route.json\n", summaryLine(scenario, outcome).c_str(), directory->path().c_str());
         return result.solved() ? kSolved : kNoRoute;
     }
 }  // namespace flexroute::cli
