@@ -111,7 +111,8 @@ namespace flexroute::cli
             nominal.router.status = RouterStatus::Solved;
             nominal.router.message = "read from " + path;
             nominal.router.cost = component.nominal->cost;
-            nominal.weights = component.refined ? component.refined->weights : scenarioWeights(scenario);
+            const bool refinedWeights = component.refined && component.refined->weights;
+            nominal.weights = refinedWeights ? *component.refined->weights : scenarioWeights(scenario);
             return nominal;
         }
 
