@@ -23,7 +23,7 @@ option(BUILD_SHARED_LIBS "Build the rooms as shared libraries (default: static)"
 # rooms it links) builds and installs only those, and finds only their dependencies, e.g.
 # -DFLEXROUTE_ROOMS=common,geometry,statespace -DFLEXROUTE_BUILD_TESTS=OFF -DFLEXROUTE_BUILD_TOOLS=OFF
 # (commas or semicolons).
-set(FLEXROUTE_ALL_ROOMS common geometry statespace materials meshes scenarios planners rod optimizers refinement loop result outputs
+set(FLEXROUTE_ALL_ROOMS common geometry statespace materials meshes optimizers scenarios planners rod refinement loop result outputs
     scenes benchmark)
 # Empty (the default) means all, so that an existing build tree picks up a new room.
 set(FLEXROUTE_ROOMS "" CACHE STRING "The rooms to build (empty: all)")

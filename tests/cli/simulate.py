@@ -9,7 +9,7 @@
               round-off (1e-9 mm), and the result passes `flexroute verify`
   bad-input   a route.json of another scenario, ports that do not match, a file that is not route.json,
               bad design numbers, a scenario without material: exit 2, one message, nothing written
-  sigint      SIGINT during the equilibrium solve (three-tori with 12000 rod elements): exit 130,
+  sigint      SIGINT during the equilibrium solve (three-tori with 40000 rod elements): exit 130,
               nothing written
 
 usage: simulate.py FLEXROUTE WORKDIR CASE"""
@@ -184,10 +184,10 @@ def case_bad_input(flexroute, workdir):
 def case_sigint(flexroute, workdir):
     with open(scenario("three-tori")) as f:
         text = f.read()
-    text, n = re.subn(r"elements: 100\b", "elements: 12000", text)
+    text, n = re.subn(r"elements: 100\b", "elements: 40000", text)
     if n != 1:
         fail("three-tori.yaml no longer has 'elements: 100' to rewrite")
-    path = os.path.join(workdir, "three-tori-12000.yaml")
+    path = os.path.join(workdir, "three-tori-40000.yaml")
     with open(path, "w") as f:
         f.write(text)
     out_dir = os.path.join(workdir, "out")

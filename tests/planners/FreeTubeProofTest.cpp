@@ -222,6 +222,7 @@ TEST(FreeTubeProof, RouterAnswersProvenNoRouteAndKeepsSearchingOtherwise)
     // search routes.
     Scenario open = s;
     addCage(open, {175, 35, 35}, {225, 85, 85}, 3.0, 1);
+    open.routing.polish = false;  // the two grid searches' optima are compared
     const std::shared_ptr<const World> openWorld = World::build(open);
     const RouterResult routed = NominalRouter(makeWorldEnvironment(openWorld, open.component),
                                               RouteRequest::fromScenario(open), open.routing)

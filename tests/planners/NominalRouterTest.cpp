@@ -708,6 +708,7 @@ TEST(NominalRouter, AdmissibleAStarMatchesDijkstraOnThreeTori)
         RoutingSettings settings = scenario.routing;
         settings.strategy = strategy;
         settings.sweep = sweep;
+        settings.polish = false;  // the grid search's optimum is compared
         return NominalRouter(makeWorldEnvironment(world, scenario.component), RouteRequest::fromScenario(scenario),
                              settings)
             .solve();
