@@ -110,8 +110,10 @@ namespace
     std::string bytesOf(const std::vector<float> &floats, const std::vector<std::uint16_t> &shorts = {})
     {
         std::string bytes(floats.size() * 4 + shorts.size() * 2, '\0');
-        std::memcpy(bytes.data(), floats.data(), floats.size() * 4);
-        std::memcpy(bytes.data() + floats.size() * 4, shorts.data(), shorts.size() * 2);
+        if (!floats.empty())  // memcpy from an empty vector's null data() is undefined
+            std::memcpy(bytes.data(), floats.data(), floats.size() * 4);
+        if (!shorts.empty())
+            std::memcpy(bytes.data() + floats.size() * 4, shorts.data(), shorts.size() * 2);
         return bytes;
     }
 
