@@ -23,6 +23,11 @@ add_executable(test_mutation MutationFuzzTest.cpp)
 target_link_libraries(test_mutation PRIVATE flexroute::result GTest::gtest GTest::gtest_main)
 target_compile_definitions(test_mutation PRIVATE FLEXROUTE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 flexroute_compile_options(test_mutation)
+# GCC 12's <regex> warns falsely (maybe-uninitialized in _Compiler::_M_disjunction, GCC PR 105562)
+# when built with the sanitizers; -Werror would stop the sanitized build on it.
+if(CMAKE_CXX_COMPILER_ID STREQUAL "GNU")
+  target_compile_options(test_mutation PRIVATE -Wno-maybe-uninitialized)
+endif()
 gtest_discover_tests(test_mutation DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 600 LABELS badinput)
 
 if(TARGET flexroute)
