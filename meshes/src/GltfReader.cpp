@@ -14,6 +14,7 @@
 #include <nlohmann/json.hpp>
 
 #include "flexroute/common/InputError.h"
+#include "flexroute/common/JsonShape.h"
 
 namespace flexroute
 {
@@ -48,43 +49,6 @@ namespace flexroute
             std::uint32_t value = 0;
             std::memcpy(&value, bytes.data() + at, 4);
             return value;
-        }
-
-        struct JsonShape
-        {
-            int depth{0};           // deepest nesting of arrays and objects
-            std::size_t values{0};  // about the number of values (separators and openings)
-        };
-
-        /** The shape of the JSON \e text (strings skipped), stopping once past \e depthLimit. */
-        JsonShape jsonShape(std::string_view text, int depthLimit)
-        {
-            JsonShape shape;
-            int depth = 0;
-            bool inString = false;
-            for (std::size_t i = 0; i < text.size() && shape.depth <= depthLimit; ++i)
-            {
-                const char c = text[i];
-                if (inString)
-                {
-                    if (c == '\\')
-                        ++i;
-                    else if (c == '"')
-                        inString = false;
-                }
-                else if (c == '"')
-                    inString = true;
-                else if (c == '[' || c == '{')
-                {
-                    shape.depth = std::max(shape.depth, ++depth);
-                    ++shape.values;
-                }
-                else if (c == ']' || c == '}')
-                    --depth;
-                else if (c == ',')
-                    ++shape.values;
-            }
-            return shape;
         }
 
         int base64Value(char c)
@@ -236,7 +200,7 @@ namespace flexroute
                     text = glbChunks();
                 else if (text.substr(0, 3) == "\xEF\xBB\xBF")
                     text.remove_prefix(3);
-                const JsonShape shape = jsonShape(text, kMaxGltfJsonDepth);
+                const JsonShape shape = scanJsonShape(text, kMaxGltfJsonDepth, kMaxGltfJsonValues);
                 if (shape.depth > kMaxGltfJsonDepth)
                     fail("nests arrays and objects deeper than " + std::to_string(kMaxGltfJsonDepth) + " levels");
                 if (shape.values > kMaxGltfJsonValues)

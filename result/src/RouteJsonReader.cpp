@@ -13,6 +13,7 @@
 
 #include "AsWritten.h"
 #include "flexroute/common/Errors.h"
+#include "flexroute/common/JsonShape.h"
 
 namespace flexroute
 {
@@ -408,38 +409,13 @@ namespace flexroute
             run took 20 s and 1.5 GB. */
         void checkJsonShape(const std::string &text)
         {
-            int depth = 0;
-            std::size_t values = 0;
-            bool inString = false;
-            for (std::size_t i = 0; i < text.size(); ++i)
-            {
-                const char c = text[i];
-                if (inString)
-                {
-                    if (c == '\\')
-                        ++i;
-                    else if (c == '"')
-                        inString = false;
-                    continue;
-                }
-                if (c == '"')
-                    inString = true;
-                else if (c == '[' || c == '{')
-                {
-                    if (++depth > kMaxRouteJsonDepth)
-                        throw InvalidArgument("nests arrays and objects deeper than " +
-                                              std::to_string(kMaxRouteJsonDepth) + " levels (at byte " +
-                                              std::to_string(i) + "); route.json nests 5 deep");
-                    ++values;
-                }
-                else if (c == ']' || c == '}')
-                    --depth;
-                else if (c == ',')
-                    ++values;
-                if (values > kMaxRouteJsonValues)
-                    throw InvalidArgument("holds more than " + std::to_string(kMaxRouteJsonValues) +
-                                          " JSON values (at byte " + std::to_string(i) + ")");
-            }
+            const JsonShape shape = scanJsonShape(text, kMaxRouteJsonDepth, kMaxRouteJsonValues);
+            if (shape.depth > kMaxRouteJsonDepth)
+                throw InvalidArgument("nests arrays and objects deeper than " + std::to_string(kMaxRouteJsonDepth) +
+                                      " levels (at byte " + std::to_string(shape.stoppedAt) + "); route.json nests 5 deep");
+            if (shape.values > kMaxRouteJsonValues)
+                throw InvalidArgument("holds more than " + std::to_string(kMaxRouteJsonValues) + " JSON values (at byte " +
+                                      std::to_string(shape.stoppedAt) + ")");
         }
     }  // namespace
 
