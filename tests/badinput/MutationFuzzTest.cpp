@@ -36,8 +36,14 @@ namespace
     namespace fs = std::filesystem;
     using namespace flexroute;
 
+#ifdef FLEXROUTE_SANITIZED
+    // The sanitized build is 5-7x slower: a quarter of the mutants, the same seeds (a prefix).
+    constexpr int kMutantsPerScenario = 50;
+    constexpr int kRoutedPerScenario = 2;
+#else
     constexpr int kMutantsPerScenario = 200;
     constexpr int kRoutedPerScenario = 6;
+#endif
     constexpr double kRouteTimeLimit = 2.0;                // [s] of each routed mutant
     constexpr std::size_t kRouteMemoryLimit = 256u << 20;  // the router's cap for the routed mutants
 

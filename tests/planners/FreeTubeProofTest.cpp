@@ -121,7 +121,12 @@ TEST(FreeTubeProof, RandomSlitsJustWiderThanTheTubeAreNeverClosed)
     std::mt19937 random(14);
     std::uniform_real_distribution<double> unit(0.0, 1.0);
     int provenJustNarrower = 0;
-    for (int trial = 0; trial < 24; ++trial)
+#ifdef FLEXROUTE_SANITIZED
+    const int trials = 6;  // the sanitized build is 5-7x slower: a quarter of the walls, same assertions
+#else
+    const int trials = 24;
+#endif
+    for (int trial = 0; trial < trials; ++trial)
     {
         const double radius = 2.0 + 4.0 * unit(random);
         const double thickness = 1.0 + 6.0 * unit(random);

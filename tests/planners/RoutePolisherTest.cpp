@@ -352,8 +352,13 @@ TEST_P(RandomScenes, PolishingNeverIncreasesTheCostAndNeverBreaksARule)
     EXPECT_GE(improved, cases / 2);  // the polisher does something on most grid routes
 }
 
-// 8 shards of 25 cases: 200 randomized cases in all.
+// 8 shards of 25 cases: 200 randomized cases in all (the first 2 shards in the sanitized build,
+// which is 5-7x slower).
+#ifdef FLEXROUTE_SANITIZED
+INSTANTIATE_TEST_SUITE_P(RoutePolisher, RandomScenes, ::testing::Range(0, 2));
+#else
 INSTANTIATE_TEST_SUITE_P(RoutePolisher, RandomScenes, ::testing::Range(0, 8));
+#endif
 
 TEST(RoutePolisher, IsDeterministicAndOffReproducesTheGridRoute)
 {

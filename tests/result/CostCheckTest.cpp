@@ -79,7 +79,8 @@ TEST(VerifyCost, ClearanceTermIsRecomputedWithinTheQuadratureBound)
     for (double factor : {1.1, 0.9})
     {
         test::nominalOf(result).cost = withoutClearance + factor * clearanceTerm;
-        const RouteViolation *v = costViolation(verifyRoute(scenario, *world, result));
+        const VerificationReport lie = verifyRoute(scenario, *world, result);  // the violation points into it
+        const RouteViolation *v = costViolation(lie);
         ASSERT_NE(v, nullptr) << factor;
         EXPECT_NEAR(v->required, cost, 1e-3 * clearanceTerm);
     }
