@@ -16,26 +16,12 @@ import subprocess
 import sys
 
 SOURCE_DIR = os.path.abspath(os.path.join(os.path.dirname(__file__), "..", ".."))
+sys.path.insert(0, os.path.join(SOURCE_DIR, "tests"))
+from route_contract import contract_only  # noqa: E402
+
 WALL_HOLE = os.path.join(SOURCE_DIR, "scenarios", "wall-hole.yaml")
 SAG_CONTACT = os.path.join(SOURCE_DIR, "scenarios", "sag-contact.yaml")
 LIMIT = 100.0 if os.environ.get("FLEXROUTE_SANITIZED") == "1" else 20.0
-
-# The keys of shared/spec/route.md; everything else flexroute writes is an extra.
-CONTRACT = {
-    "": {"format", "scenario", "status", "message", "nominal", "refined", "stats"},
-    "nominal": {"length", "cost", "min_bend_radius", "min_straight_length", "min_clearance", "segments", "samples"},
-    "refined": {"design", "length", "min_bend_radius", "min_clearance", "contact_energy", "feasible",
-                "feedback_iterations", "samples"},
-    "stats": {"strategy", "sweep", "heap_extractions", "heap_size", "roadmap_nodes", "edges_checked", "time"},
-}
-
-
-def contract_only(j):
-    out = {k: v for k, v in j.items() if k in CONTRACT[""]}
-    for part in ("nominal", "refined", "stats"):
-        if part in out:
-            out[part] = {k: v for k, v in out[part].items() if k in CONTRACT[part]}
-    return out
 
 
 def setter(path, value):

@@ -13,6 +13,8 @@ import sys
 import tempfile
 
 HERE = os.path.dirname(os.path.abspath(__file__))
+sys.path.insert(0, os.path.dirname(HERE))
+from route_contract import contract_only  # noqa: E402
 
 
 def scenario_text():
@@ -26,23 +28,6 @@ RUNS = {
     "nominal-coarse": ["--nominal-only", "--grid-spacing", "20"],
     "no-route": ["--nominal-only", "--grid-spacing", "200"],
 }
-
-
-CONTRACT = {
-    "": {"format", "scenario", "status", "message", "nominal", "refined", "stats"},
-    "nominal": {"length", "cost", "min_bend_radius", "min_straight_length", "min_clearance", "segments", "samples"},
-    "refined": {"design", "length", "min_bend_radius", "min_clearance", "contact_energy", "feasible",
-                "feedback_iterations", "samples"},
-    "stats": {"strategy", "sweep", "heap_extractions", "heap_size", "roadmap_nodes", "edges_checked", "time"},
-}
-
-
-def contract_only(route):
-    out = {k: v for k, v in route.items() if k in CONTRACT[""]}
-    for part in ("nominal", "refined", "stats"):
-        if part in out:
-            out[part] = {k: v for k, v in out[part].items() if k in CONTRACT[part]}
-    return out
 
 
 def main():
